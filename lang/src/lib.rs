@@ -1,0 +1,14 @@
+//! The `.asm` language front end: source texts, spans, diagnostics, the lexer and chumsky
+//! parser, the checker, and the checked `model` that the planner consumes.
+//! It does no IO and knows nothing of planning, Rhai, physics, files or terminals.
+
+#![deny(clippy::unwrap_used, clippy::expect_used)]
+
+pub mod diagnostic;
+pub mod model;
+pub mod source;
+pub mod span;
+
+pub use diagnostic::{Diagnostic, Label, Severity, has_errors};
+pub use source::{SourceDb, SourceFile};
+pub use span::{FileId, Span};

@@ -1,0 +1,262 @@
+//! The checked model: one domain and one problem, typed, every name resolved to an id,
+//! every item keeping its span. The planner and the lowering read only this, never the AST.
+//! Both the `.asm` checker and the PDDL reader produce it.
+
+use crate::span::Span;
+use indexmap::IndexMap;
+
+macro_rules! id {
+    ($(#[$m:meta])* $name:ident) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub struct $name(pub u32);
+        impl $name {
+            pub fn idx(self) -> usize {
+                self.0 as usize
+            }
+        }
+    };
+}
+
+id!(
+    /// Index into `Domain::types`.
+    TypeId
+);
+id!(
+    /// Index into `Domain::preds`.
+    PredId
+);
+id!(
+    /// Index into `Domain::actions`.
+    ActionId
+);
+id!(
+    /// Index into `Problem::objects` (PDDL domain constants are objects too).
+    ObjectId
+);
+
+/// A checked domain and problem, ready for grounding.
+#[derive(Clone, Debug)]
+pub struct Program {
+    pub domain: Domain,
+    pub problem: Problem,
+}
+
+#[derive(Clone, Debug)]
+pub struct Domain {
+    pub name: String,
+    pub span: Span,
+    /// `TypeId(0)` is always the implicit root type `object`.
+    pub types: Vec<Type>,
+    pub preds: Vec<Predicate>,
+    pub actions: Vec<Action>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Type {
+    pub name: String,
+    /// Direct supertypes. `.asm` types have at most one; PDDL `either` may give several.
+    /// Empty only for the root `object`.
+    pub parents: Vec<TypeId>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct Predicate {
+    pub name: String,
+    /// Parameter names as written (PDDL `?x`; `.asm` predicates have none, so empty strings).
+    pub param_names: Vec<String>,
+    pub params: Vec<TypeId>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct Param {
+    pub name: String,
+    pub ty: TypeId,
+    pub span: Span,
+}
+
+/// An argument of an atom inside an action schema.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Term {
+    /// Index into the action's `params`.
+    Param(u32),
+    /// A constant (PDDL domain constants).
+    Object(ObjectId),
+}
+
+#[derive(Clone, Debug)]
+pub struct Atom {
+    pub pred: PredId,
+    pub args: Vec<Term>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct Literal {
+    pub positive: bool,
+    pub atom: Atom,
+}
+
+#[derive(Clone, Debug)]
+pub enum Condition {
+    Lit(Literal),
+    /// `a == b` (`equal`) or `a != b`.
+    Eq {
+        a: Term,
+        b: Term,
+        equal: bool,
+        span: Span,
+    },
+}
+
+/// A `do { … }` block: the Rhai text between the braces and where it sits in the file.
+#[derive(Clone, Debug)]
+pub struct DoBlock {
+    pub text: String,
+    /// Span of `text` itself (inside the braces), so Rhai positions map back into the file.
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct Action {
+    pub name: String,
+    pub name_span: Span,
+    pub span: Span,
+    pub params: Vec<Param>,
+    /// Parameters marked `uses`: exclusive resources.
+    pub uses: Vec<u32>,
+    pub pre: Vec<Condition>,
+    pub eff: Vec<Literal>,
+    pub body: Option<DoBlock>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Number(f64),
+    List(Vec<f64>),
+}
+
+#[derive(Clone, Debug)]
+pub struct Object {
+    pub name: String,
+    pub ty: TypeId,
+    pub attrs: IndexMap<String, (Value, Span)>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct GroundAtom {
+    pub pred: PredId,
+    pub args: Vec<ObjectId>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct GroundLiteral {
+    pub positive: bool,
+    pub atom: GroundAtom,
+}
+
+#[derive(Clone, Debug)]
+pub struct Problem {
+    pub name: String,
+    pub span: Span,
+    pub objects: Vec<Object>,
+    pub init: Vec<GroundAtom>,
+    pub goal: Vec<GroundLiteral>,
+}
+
+impl Domain {
+    pub fn ty(&self, id: TypeId) -> &Type {
+        &self.types[id.idx()]
+    }
+
+    pub fn pred(&self, id: PredId) -> &Predicate {
+        &self.preds[id.idx()]
+    }
+
+    pub fn action(&self, id: ActionId) -> &Action {
+        &self.actions[id.idx()]
+    }
+
+    pub fn type_named(&self, name: &str) -> Option<TypeId> {
+        self.types
+            .iter()
+            .position(|t| t.name == name)
+            .map(|i| TypeId(i as u32))
+    }
+
+    pub fn pred_named(&self, name: &str) -> Option<PredId> {
+        self.preds
+            .iter()
+            .position(|p| p.name == name)
+            .map(|i| PredId(i as u32))
+    }
+
+    pub fn action_named(&self, name: &str) -> Option<ActionId> {
+        self.actions
+            .iter()
+            .position(|a| a.name == name)
+            .map(|i| ActionId(i as u32))
+    }
+
+    /// `sub` is `sup` or a (transitive) subtype of it. Safe on cyclic input.
+    pub fn is_subtype(&self, sub: TypeId, sup: TypeId) -> bool {
+        let mut stack = vec![sub];
+        let mut seen = vec![false; self.types.len()];
+        while let Some(t) = stack.pop() {
+            if t == sup {
+                return true;
+            }
+            match seen.get_mut(t.idx()) {
+                Some(s) if !*s => *s = true,
+                _ => continue,
+            }
+            stack.extend(self.types[t.idx()].parents.iter().copied());
+        }
+        false
+    }
+}
+
+impl Problem {
+    pub fn object(&self, id: ObjectId) -> &Object {
+        &self.objects[id.idx()]
+    }
+
+    pub fn object_named(&self, name: &str) -> Option<ObjectId> {
+        self.objects
+            .iter()
+            .position(|o| o.name == name)
+            .map(|i| ObjectId(i as u32))
+    }
+}
+
+impl Program {
+    /// Objects whose type is `ty` or a subtype of it, in declaration order.
+    pub fn objects_of(&self, ty: TypeId) -> Vec<ObjectId> {
+        (0..self.problem.objects.len())
+            .map(|i| ObjectId(i as u32))
+            .filter(|&o| self.domain.is_subtype(self.problem.object(o).ty, ty))
+            .collect()
+    }
+
+    /// `pred(a, b)` with object names, for messages and plan output.
+    pub fn fmt_atom(&self, pred: PredId, args: &[ObjectId]) -> String {
+        let names: Vec<&str> = args
+            .iter()
+            .map(|&o| self.problem.object(o).name.as_str())
+            .collect();
+        format!("{}({})", self.domain.pred(pred).name, names.join(", "))
+    }
+
+    /// `Action(a, b)` with object names.
+    pub fn fmt_action(&self, action: ActionId, args: &[ObjectId]) -> String {
+        let names: Vec<&str> = args
+            .iter()
+            .map(|&o| self.problem.object(o).name.as_str())
+            .collect();
+        format!("{}({})", self.domain.action(action).name, names.join(", "))
+    }
+}

@@ -1,0 +1,82 @@
+//! The grounded STRIPS task: interned facts and operators, the initial state and the goal.
+//! Built by `ground` from a `lang::model::Program`; the search code sees only this.
+
+use lang::model::{ActionId, ObjectId, PredId};
+
+/// Index into `Task::facts`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct FactId(pub u32);
+
+/// Index into `Task::ops`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct OpId(pub u32);
+
+impl FactId {
+    pub fn idx(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl OpId {
+    pub fn idx(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// A ground atom. `negated` marks the complement fact introduced to compile a negative
+/// precondition or goal `!pred(args)` into positive STRIPS.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Fact {
+    pub pred: PredId,
+    pub args: Vec<ObjectId>,
+    pub negated: bool,
+}
+
+/// A ground action instance.
+#[derive(Clone, Debug)]
+pub struct Operator {
+    /// The action schema this instance came from.
+    pub action: ActionId,
+    /// One object per schema parameter, in parameter order.
+    pub args: Vec<ObjectId>,
+    pub pre: Vec<FactId>,
+    pub add: Vec<FactId>,
+    pub del: Vec<FactId>,
+    /// Objects bound to `uses` parameters: two operators sharing one are mutex.
+    pub resources: Vec<ObjectId>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Task {
+    pub facts: Vec<Fact>,
+    pub ops: Vec<Operator>,
+    pub init: Vec<FactId>,
+    pub goal: Vec<FactId>,
+}
+
+impl Task {
+    pub fn fact(&self, id: FactId) -> &Fact {
+        &self.facts[id.idx()]
+    }
+
+    pub fn op(&self, id: OpId) -> &Operator {
+        &self.ops[id.idx()]
+    }
+}
+
+/// A parallel plan: each step is a set of pairwise non-mutex operators, in a fixed order.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct Plan {
+    pub steps: Vec<Vec<OpId>>,
+}
+
+impl Plan {
+    /// The steps' operators one after another: a valid sequential plan.
+    pub fn linearize(&self) -> Vec<OpId> {
+        self.steps.iter().flatten().copied().collect()
+    }
+
+    pub fn n_actions(&self) -> usize {
+        self.steps.iter().map(Vec::len).sum()
+    }
+}

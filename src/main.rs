@@ -1,0 +1,2 @@
+//! The `asmplan` binary: the command line over lang, planner, stdlib and sim.
+fn main() {}
