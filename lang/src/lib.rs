@@ -6,9 +6,12 @@
 
 pub mod diagnostic;
 pub mod model;
+pub mod pddl;
+pub mod prelude;
 pub mod source;
 pub mod span;
 
+pub use prelude::{AttrRule, AttrShape, Prelude};
 pub use diagnostic::{Diagnostic, Label, Severity, has_errors};
 pub use source::{SourceDb, SourceFile};
 pub use span::{FileId, Span};

@@ -1,0 +1,9 @@
+//! End-to-end tests of the `asmplan` binary, one module per area.
+
+mod check;
+mod examples;
+mod lower;
+mod pddl;
+mod plan;
+mod run;
+mod support;
