@@ -4,14 +4,23 @@
 
 #![deny(clippy::unwrap_used, clippy::expect_used)]
 
+mod ast;
+mod check;
+pub mod compile;
 pub mod diagnostic;
+mod lexer;
 pub mod model;
+mod parser;
 pub mod pddl;
 pub mod prelude;
+pub mod render;
 pub mod source;
 pub mod span;
+mod suggest;
 
-pub use prelude::{AttrRule, AttrShape, Prelude};
+pub use compile::{Compiled, compile};
 pub use diagnostic::{Diagnostic, Label, Severity, has_errors};
+pub use prelude::{AttrRule, AttrShape, Prelude};
+pub use render::{render_json, render_text};
 pub use source::{SourceDb, SourceFile};
 pub use span::{FileId, Span};

@@ -1,0 +1,255 @@
+//! The checker: resolves every name in the parsed files to ids, checks types, arities and
+//! attribute shapes, and builds the `model::Program` of the main file's problem. It reports
+//! every mistake it finds (E02xx) and the suspicious-but-legal (W02xx), and suggests the
+//! likely intended name for every unknown one. It knows nothing of planning or Rhai.
+
+mod domain;
+mod problem;
+
+use std::collections::BTreeSet;
+
+use crate::ast::{self, Ident};
+use crate::compile::Unit;
+use crate::diagnostic::Diagnostic;
+use crate::model;
+use crate::prelude::Prelude;
+use crate::span::FileId;
+use crate::suggest;
+
+use domain::CheckedDomain;
+
+/// Check all units together (`units[0]` is the user's file, the rest are preludes it uses).
+pub(crate) fn check(
+    units: &[Unit],
+    available: &[Prelude],
+    diags: &mut Vec<Diagnostic>,
+) -> Option<model::Program> {
+    let Some(main) = units.first() else {
+        return None;
+    };
+    let mut ctx = Ctx {
+        diags,
+        poisoned: units
+            .iter()
+            .flat_map(|u| u.poisoned.iter().cloned())
+            .collect(),
+        warn: !units.iter().any(|u| u.syntax_errors),
+        main: main.file,
+    };
+    ctx.duplicate_uses(main);
+
+    // Every domain of every unit, in order; the first of a name wins.
+    let mut domains: Vec<(CheckedDomain, &Unit)> = Vec::new();
+    for unit in units {
+        for item in &unit.ast.items {
+            let ast::Item::Domain(d) = item else { continue };
+            if let Some((first, _)) = domains.iter().find(|(c, _)| c.model.name == d.name.name) {
+                let first_span = first.model.span;
+                ctx.error(
+                    Diagnostic::error(
+                        "E0223",
+                        format!("domain `{}` is defined twice", d.name.name),
+                        d.name.span,
+                    )
+                    .with_label("defined again here")
+                    .with_secondary(first_span, "first defined here")
+                    .with_hint("rename one of them"),
+                );
+                continue;
+            }
+            let warn_here = ctx.warn && unit.file == ctx.main;
+            let checked = domain::check_domain(&mut ctx, d, warn_here);
+            domains.push((checked, unit));
+        }
+    }
+
+    let problems: Vec<&ast::Problem> = main
+        .ast
+        .items
+        .iter()
+        .filter_map(|item| match item {
+            ast::Item::Problem(p) => Some(p),
+            ast::Item::Use(_) | ast::Item::Domain(_) => None,
+        })
+        .collect();
+    let mut program = None;
+    for (i, p) in problems.iter().enumerate() {
+        if i > 0 {
+            if let Some(first) = problems.first() {
+                ctx.error(
+                    Diagnostic::error("E0222", "a file can hold only one problem", p.name.span)
+                        .with_label(format!("second problem `{}`", p.name.name))
+                        .with_secondary(first.name.span, "the first problem is here")
+                        .with_hint("put each problem in a file of its own (domains can be shared with a module)"),
+                );
+            }
+        }
+        let Some(index) = ctx.resolve_domain(p, &domains, units, available) else {
+            continue;
+        };
+        let Some((checked, unit)) = domains.get_mut(index) else {
+            continue;
+        };
+        let attrs = unit.prelude.map_or(&[][..], |pr| pr.attrs);
+        let checked_problem = problem::check_problem(&mut ctx, p, checked, attrs);
+        if i == 0 {
+            program = Some(model::Program {
+                domain: checked.model.clone(),
+                problem: checked_problem,
+            });
+        }
+    }
+    if problems.is_empty() && !main.syntax_errors {
+        let span = crate::span::Span::new(main.file, 0, 0);
+        ctx.error(
+            Diagnostic::error("E0221", "this file defines no problem", span)
+                .with_label("no `problem` item in this file")
+                .with_hint("add `problem NAME: DOMAIN { objects { … } init { … } goal { … } }`"),
+        );
+    }
+    for (checked, unit) in &domains {
+        if ctx.warn && unit.file == ctx.main {
+            domain::warn_unused_preds(&mut ctx, checked);
+        }
+    }
+    program
+}
+
+/// Shared state of one check.
+pub(crate) struct Ctx<'d> {
+    diags: &'d mut Vec<Diagnostic>,
+    poisoned: BTreeSet<String>,
+    /// Warnings are given only for clean parses: a skipped statement makes "unused" guesses wrong.
+    warn: bool,
+    main: FileId,
+}
+
+impl Ctx<'_> {
+    pub(crate) fn error(&mut self, diag: Diagnostic) {
+        self.diags.push(diag);
+    }
+
+    pub(crate) fn warning(&mut self, diag: Diagnostic) {
+        if self.warn {
+            self.diags.push(diag);
+        }
+    }
+
+    /// Reports `name` as unknown (unless recovery skipped a statement that mentioned it),
+    /// with the closest candidate as a hint, or `fallback` when none is close.
+    pub(crate) fn unknown<'c>(
+        &mut self,
+        code: &'static str,
+        what: &str,
+        name: &Ident,
+        candidates: impl IntoIterator<Item = &'c str>,
+        fallback: Option<String>,
+    ) {
+        if self.poisoned.contains(&name.name) {
+            return;
+        }
+        let mut diag =
+            Diagnostic::error(code, format!("unknown {what} `{}`", name.name), name.span)
+                .with_label(format!("no {what} of this name"));
+        if let Some(hint) =
+            suggest::did_you_mean(suggest::closest(&name.name, candidates)).or(fallback)
+        {
+            diag = diag.with_hint(hint);
+        }
+        self.error(diag);
+    }
+
+    fn duplicate_uses(&mut self, main: &Unit) {
+        let mut seen: Vec<&ast::Path> = Vec::new();
+        for item in &main.ast.items {
+            let ast::Item::Use(path) = item else { continue };
+            match seen.iter().find(|p| p.text() == path.text()) {
+                Some(first) => {
+                    let first_span = first.span;
+                    self.warning(
+                        Diagnostic::warning(
+                            "W0204",
+                            format!("`{}` is used twice", path.text()),
+                            path.span,
+                        )
+                        .with_label("used again here")
+                        .with_secondary(first_span, "first used here")
+                        .with_hint("remove this `use`"),
+                    );
+                }
+                None => seen.push(path),
+            }
+        }
+    }
+
+    /// The index in `domains` of the domain a problem names, reporting E0214 when unknown.
+    fn resolve_domain(
+        &mut self,
+        p: &ast::Problem,
+        domains: &[(CheckedDomain, &Unit)],
+        units: &[Unit],
+        available: &[Prelude],
+    ) -> Option<usize> {
+        let last = p.domain.segments.last()?;
+        if p.domain.segments.len() > 1 {
+            // `problem p: std::welding` names the domain `welding` of module `std::welding`.
+            let module = p.domain.text();
+            let unit = units
+                .iter()
+                .find(|u| u.prelude.is_some_and(|pr| pr.path == module))?;
+            let found = domains
+                .iter()
+                .position(|(c, u)| u.file == unit.file && c.model.name == last.name);
+            if found.is_none() {
+                let names: Vec<&str> = domains
+                    .iter()
+                    .filter(|(_, u)| u.file == unit.file)
+                    .map(|(c, _)| c.model.name.as_str())
+                    .collect();
+                self.unknown(
+                    "E0214",
+                    "domain",
+                    last,
+                    names,
+                    Some(format!("module `{module}` defines no such domain")),
+                );
+            }
+            return found;
+        }
+        let found = domains.iter().position(|(c, _)| c.model.name == last.name);
+        if found.is_none() {
+            let unused_module = available
+                .iter()
+                .find(|pr| pr.path.rsplit("::").next() == Some(last.name.as_str()))
+                .map(|pr| {
+                    format!(
+                        "the domain `{}` is in module `{}`: add `use {};`",
+                        last.name, pr.path, pr.path
+                    )
+                });
+            let mut names: Vec<&str> = domains.iter().map(|(c, _)| c.model.name.as_str()).collect();
+            let candidates = if unused_module.is_some() {
+                Vec::new()
+            } else {
+                names.clone()
+            };
+            names.truncate(8);
+            let fallback = unused_module.or_else(|| {
+                Some(match names.is_empty() {
+                    true => {
+                        "define it with `domain NAME { … }` or bring one in with `use`".to_string()
+                    }
+                    false => format!("the domains here are {}", quoted_list(&names)),
+                })
+            });
+            self.unknown("E0214", "domain", last, candidates, fallback);
+        }
+        found
+    }
+}
+
+/// `a`, `b` and `c` as "`a`, `b`, `c`".
+pub(crate) fn quoted_list(names: &[&str]) -> String {
+    let quoted: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    quoted.join(", ")
+}

@@ -1,0 +1,547 @@
+//! The `.asm` lexer: turns source text into tokens with byte spans, skipping whitespace and
+//! comments, and keeps a `do { … }` block as one raw token (its braces balanced, Rhai strings
+//! and comments respected). It also checks bracket balance and nesting depth, so the parser
+//! never meets an input nested deeper than `MAX_DEPTH`. It knows nothing of the grammar.
+
+use std::fmt;
+
+use chumsky::span::SimpleSpan;
+
+use crate::diagnostic::Diagnostic;
+use crate::span::{FileId, Span};
+
+/// Deepest bracket nesting accepted. The grammar needs four levels; the limit keeps the
+/// parser's recursive recovery far from the stack's end on hostile input.
+pub const MAX_DEPTH: usize = 64;
+
+/// Reserved words. They cannot be used as names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Keyword {
+    Use,
+    Domain,
+    Type,
+    Pred,
+    Action,
+    Uses,
+    Pre,
+    Eff,
+    Do,
+    Problem,
+    Objects,
+    Init,
+    Goal,
+}
+
+impl Keyword {
+    pub const ALL: [Keyword; 13] = [
+        Keyword::Use,
+        Keyword::Domain,
+        Keyword::Type,
+        Keyword::Pred,
+        Keyword::Action,
+        Keyword::Uses,
+        Keyword::Pre,
+        Keyword::Eff,
+        Keyword::Do,
+        Keyword::Problem,
+        Keyword::Objects,
+        Keyword::Init,
+        Keyword::Goal,
+    ];
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Keyword::Use => "use",
+            Keyword::Domain => "domain",
+            Keyword::Type => "type",
+            Keyword::Pred => "pred",
+            Keyword::Action => "action",
+            Keyword::Uses => "uses",
+            Keyword::Pre => "pre",
+            Keyword::Eff => "eff",
+            Keyword::Do => "do",
+            Keyword::Problem => "problem",
+            Keyword::Objects => "objects",
+            Keyword::Init => "init",
+            Keyword::Goal => "goal",
+        }
+    }
+
+    fn from_word(word: &str) -> Option<Keyword> {
+        Keyword::ALL.into_iter().find(|k| k.as_str() == word)
+    }
+}
+
+/// One token. Names borrow the source text.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Token<'src> {
+    Ident(&'src str),
+    Number(f64),
+    Kw(Keyword),
+    /// The text between the braces of a `do { … }` block.
+    DoBody(&'src str),
+    LBrace,
+    RBrace,
+    LParen,
+    RParen,
+    LBracket,
+    RBracket,
+    Semi,
+    Comma,
+    Colon,
+    PathSep,
+    Bang,
+    NotEq,
+    EqEq,
+}
+
+impl fmt::Display for Token<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Token::Ident(name) => write!(f, "`{name}`"),
+            Token::Number(n) => write!(f, "number `{n}`"),
+            Token::Kw(k) => write!(f, "keyword `{}`", k.as_str()),
+            Token::DoBody(_) => write!(f, "a `do` block"),
+            Token::LBrace => write!(f, "`{{`"),
+            Token::RBrace => write!(f, "`}}`"),
+            Token::LParen => write!(f, "`(`"),
+            Token::RParen => write!(f, "`)`"),
+            Token::LBracket => write!(f, "`[`"),
+            Token::RBracket => write!(f, "`]`"),
+            Token::Semi => write!(f, "`;`"),
+            Token::Comma => write!(f, "`,`"),
+            Token::Colon => write!(f, "`:`"),
+            Token::PathSep => write!(f, "`::`"),
+            Token::Bang => write!(f, "`!`"),
+            Token::NotEq => write!(f, "`!=`"),
+            Token::EqEq => write!(f, "`==`"),
+        }
+    }
+}
+
+/// What the lexer produced: tokens with byte ranges, and its diagnostics.
+pub struct Lexed<'src> {
+    pub tokens: Vec<(Token<'src>, SimpleSpan)>,
+    pub diagnostics: Vec<Diagnostic>,
+    /// Byte offset of the first delimiter problem (unclosed, mismatched or too deep), if any.
+    /// Parser errors from there on are consequences and are dropped.
+    pub delimiter_trouble: Option<usize>,
+}
+
+/// Lex `text` (the contents of `file`).
+pub fn lex(file: FileId, text: &str) -> Lexed<'_> {
+    let mut lexer = Lexer {
+        file,
+        text,
+        bytes: text.as_bytes(),
+        pos: 0,
+        tokens: Vec::new(),
+        diagnostics: Vec::new(),
+        open: Vec::new(),
+        delimiter_trouble: None,
+    };
+    lexer.run();
+    Lexed {
+        tokens: lexer.tokens,
+        diagnostics: lexer.diagnostics,
+        delimiter_trouble: lexer.delimiter_trouble,
+    }
+}
+
+struct Lexer<'src> {
+    file: FileId,
+    text: &'src str,
+    bytes: &'src [u8],
+    pos: usize,
+    tokens: Vec<(Token<'src>, SimpleSpan)>,
+    diagnostics: Vec<Diagnostic>,
+    /// Open brackets: the opening byte and its offset.
+    open: Vec<(u8, usize)>,
+    delimiter_trouble: Option<usize>,
+}
+
+fn closer_of(open: u8) -> u8 {
+    match open {
+        b'(' => b')',
+        b'[' => b']',
+        _ => b'}',
+    }
+}
+
+fn is_ident_start(c: char) -> bool {
+    c == '_' || c.is_alphabetic()
+}
+
+fn is_ident_continue(c: char) -> bool {
+    c == '_' || c.is_alphanumeric()
+}
+
+impl<'src> Lexer<'src> {
+    fn span(&self, start: usize, end: usize) -> Span {
+        Span::new(self.file, start, end)
+    }
+
+    fn peek(&self) -> Option<u8> {
+        self.bytes.get(self.pos).copied()
+    }
+
+    fn peek_at(&self, ahead: usize) -> Option<u8> {
+        self.bytes.get(self.pos + ahead).copied()
+    }
+
+    fn current_char(&self) -> Option<char> {
+        self.text
+            .get(self.pos..)
+            .and_then(|rest| rest.chars().next())
+    }
+
+    fn trouble(&mut self, at: usize) {
+        if self.delimiter_trouble.is_none() {
+            self.delimiter_trouble = Some(at);
+        }
+    }
+
+    fn push(&mut self, token: Token<'src>, start: usize) {
+        self.tokens.push((token, SimpleSpan::from(start..self.pos)));
+    }
+
+    fn run(&mut self) {
+        while self.skip_trivia() {
+            let start = self.pos;
+            let Some(byte) = self.peek() else { break };
+            match byte {
+                b'{' | b'(' | b'[' => {
+                    if self.open.len() >= MAX_DEPTH {
+                        self.diagnostics.push(
+                            Diagnostic::error(
+                                "E0104",
+                                format!("brackets nested more than {MAX_DEPTH} deep"),
+                                self.span(start, start + 1),
+                            )
+                            .with_label("too deep")
+                            .with_hint(
+                                "no `.asm` construct nests this deep; look for runaway brackets",
+                            ),
+                        );
+                        self.trouble(start);
+                        // Stop here: what follows cannot be parsed sensibly, and unclosed
+                        // brackets below this point are the same mistake.
+                        self.open.clear();
+                        return;
+                    }
+                    self.open.push((byte, start));
+                    self.pos += 1;
+                    let token = match byte {
+                        b'{' => Token::LBrace,
+                        b'(' => Token::LParen,
+                        _ => Token::LBracket,
+                    };
+                    self.push(token, start);
+                }
+                b'}' | b')' | b']' => {
+                    self.close(byte, start);
+                    self.pos += 1;
+                    let token = match byte {
+                        b'}' => Token::RBrace,
+                        b')' => Token::RParen,
+                        _ => Token::RBracket,
+                    };
+                    self.push(token, start);
+                }
+                b';' => self.single(Token::Semi),
+                b',' => self.single(Token::Comma),
+                b':' if self.peek_at(1) == Some(b':') => {
+                    self.pos += 2;
+                    self.push(Token::PathSep, start);
+                }
+                b':' => self.single(Token::Colon),
+                b'!' if self.peek_at(1) == Some(b'=') => {
+                    self.pos += 2;
+                    self.push(Token::NotEq, start);
+                }
+                b'!' => self.single(Token::Bang),
+                b'=' if self.peek_at(1) == Some(b'=') => {
+                    self.pos += 2;
+                    self.push(Token::EqEq, start);
+                }
+                b'0'..=b'9' | b'.' | b'-' | b'+' if self.number_ahead() => self.number(),
+                _ => self.word_or_unknown(start),
+            }
+        }
+        for &(byte, at) in self.open.clone().iter().rev() {
+            self.diagnostics.push(
+                Diagnostic::error(
+                    "E0105",
+                    format!("unclosed `{}`", byte as char),
+                    self.span(at, at + 1),
+                )
+                .with_label("opened here and never closed")
+                .with_hint(format!("add the missing `{}`", closer_of(byte) as char)),
+            );
+            // Only complaints about the end of the file are consequences of this one.
+            self.trouble(self.bytes.len());
+        }
+    }
+
+    fn single(&mut self, token: Token<'src>) {
+        let start = self.pos;
+        self.pos += 1;
+        self.push(token, start);
+    }
+
+    fn close(&mut self, byte: u8, at: usize) {
+        match self.open.last().copied() {
+            Some((open, _)) if closer_of(open) == byte => {
+                self.open.pop();
+            }
+            Some((open, open_at)) => {
+                self.diagnostics.push(
+                    Diagnostic::error(
+                        "E0106",
+                        format!(
+                            "mismatched closing `{}`: the innermost open bracket is `{}`",
+                            byte as char, open as char
+                        ),
+                        self.span(at, at + 1),
+                    )
+                    .with_label(format!("expected `{}` here", closer_of(open) as char))
+                    .with_secondary(
+                        self.span(open_at, open_at + 1),
+                        "this bracket is still open",
+                    ),
+                );
+                self.trouble(at);
+                // Resynchronise: close brackets up to a matching one, if any is open.
+                if let Some(depth) = self.open.iter().rposition(|&(o, _)| closer_of(o) == byte) {
+                    self.open.truncate(depth);
+                }
+            }
+            None => {
+                self.diagnostics.push(
+                    Diagnostic::error(
+                        "E0106",
+                        format!("unexpected closing `{}`: nothing is open", byte as char),
+                        self.span(at, at + 1),
+                    )
+                    .with_label("no matching opening bracket")
+                    .with_hint("remove it, or add the opening bracket it belongs to"),
+                );
+                self.trouble(at);
+            }
+        }
+    }
+
+    /// Skips whitespace and comments. Returns false at the end of input.
+    fn skip_trivia(&mut self) -> bool {
+        loop {
+            match self.peek() {
+                None => return false,
+                Some(b' ' | b'\t' | b'\n' | b'\r') => self.pos += 1,
+                Some(b'/') if self.peek_at(1) == Some(b'/') => {
+                    while let Some(b) = self.peek() {
+                        if b == b'\n' {
+                            break;
+                        }
+                        self.pos += 1;
+                    }
+                }
+                Some(b'/') if self.peek_at(1) == Some(b'*') => {
+                    let start = self.pos;
+                    if !self.skip_block_comment() {
+                        self.diagnostics.push(
+                            Diagnostic::error(
+                                "E0102",
+                                "unterminated block comment",
+                                self.span(start, start + 2),
+                            )
+                            .with_label("this comment is never closed")
+                            .with_hint("close it with `*/`"),
+                        );
+                        return false;
+                    }
+                }
+                Some(_) => {
+                    // Other Unicode whitespace (e.g. a no-break space) is whitespace too.
+                    match self.current_char() {
+                        Some(c) if c.is_whitespace() => self.pos += c.len_utf8(),
+                        _ => return true,
+                    }
+                }
+            }
+        }
+    }
+
+    /// Skips a `/* … */` comment (nesting allowed) at `pos`. False if it never ends.
+    fn skip_block_comment(&mut self) -> bool {
+        let mut depth = 0usize;
+        while let Some(b) = self.peek() {
+            if b == b'/' && self.peek_at(1) == Some(b'*') {
+                depth += 1;
+                self.pos += 2;
+            } else if b == b'*' && self.peek_at(1) == Some(b'/') {
+                depth -= 1;
+                self.pos += 2;
+                if depth == 0 {
+                    return true;
+                }
+            } else {
+                self.pos += 1;
+            }
+        }
+        false
+    }
+
+    fn number_ahead(&self) -> bool {
+        let mut i = self.pos;
+        if matches!(self.bytes.get(i), Some(b'-' | b'+')) {
+            i += 1;
+        }
+        if self.bytes.get(i) == Some(&b'.') {
+            i += 1;
+        }
+        matches!(self.bytes.get(i), Some(b'0'..=b'9'))
+    }
+
+    fn number(&mut self) {
+        let start = self.pos;
+        if matches!(self.peek(), Some(b'-' | b'+')) {
+            self.pos += 1;
+        }
+        while matches!(self.peek(), Some(b'0'..=b'9' | b'.' | b'_')) {
+            self.pos += 1;
+        }
+        if matches!(self.peek(), Some(b'e' | b'E'))
+            && (matches!(self.peek_at(1), Some(b'0'..=b'9'))
+                || (matches!(self.peek_at(1), Some(b'-' | b'+'))
+                    && matches!(self.peek_at(2), Some(b'0'..=b'9'))))
+        {
+            self.pos += 2;
+            while matches!(self.peek(), Some(b'0'..=b'9')) {
+                self.pos += 1;
+            }
+        }
+        // A letter glued to a number (`12mm`) is part of the bad literal.
+        while self.current_char().is_some_and(is_ident_continue) {
+            self.pos += self.current_char().map_or(1, char::len_utf8);
+        }
+        let literal = self.text.get(start..self.pos).unwrap_or("");
+        let cleaned: String = literal.chars().filter(|&c| c != '_').collect();
+        match cleaned.parse::<f64>() {
+            Ok(value) if value.is_finite() => self.push(Token::Number(value), start),
+            _ => {
+                self.diagnostics.push(
+                    Diagnostic::error(
+                        "E0103",
+                        format!("invalid number `{literal}`"),
+                        self.span(start, self.pos),
+                    )
+                    .with_label("not a number")
+                    .with_hint("numbers look like `12`, `-12.5` or `1e3` (millimetres and degrees, no units)"),
+                );
+                self.push(Token::Number(0.0), start);
+            }
+        }
+    }
+
+    fn word_or_unknown(&mut self, start: usize) {
+        let Some(c) = self.current_char() else {
+            self.pos += 1;
+            return;
+        };
+        if !is_ident_start(c) {
+            self.pos += c.len_utf8();
+            self.diagnostics.push(
+                Diagnostic::error(
+                    "E0101",
+                    format!("unexpected character `{}`", c.escape_debug()),
+                    self.span(start, self.pos),
+                )
+                .with_label("not part of the language")
+                .with_hint("names start with a letter or `_`; comments are `//` or `/* */`"),
+            );
+            return;
+        }
+        while let Some(c) = self.current_char() {
+            if !is_ident_continue(c) {
+                break;
+            }
+            self.pos += c.len_utf8();
+        }
+        let word = self.text.get(start..self.pos).unwrap_or("");
+        match Keyword::from_word(word) {
+            Some(Keyword::Do) => {
+                self.push(Token::Kw(Keyword::Do), start);
+                self.do_body();
+            }
+            Some(keyword) => self.push(Token::Kw(keyword), start),
+            None => self.push(Token::Ident(word), start),
+        }
+    }
+
+    /// After `do`: if a `{` follows, take the whole balanced block as one token.
+    fn do_body(&mut self) {
+        if !self.skip_trivia() || self.peek() != Some(b'{') {
+            return;
+        }
+        let open = self.pos;
+        self.pos += 1;
+        let mut depth = 1usize;
+        while let Some(b) = self.peek() {
+            match b {
+                b'{' => {
+                    depth += 1;
+                    self.pos += 1;
+                }
+                b'}' => {
+                    depth -= 1;
+                    self.pos += 1;
+                    if depth == 0 {
+                        let body = self.text.get(open + 1..self.pos - 1).unwrap_or("");
+                        self.push(Token::DoBody(body), open);
+                        return;
+                    }
+                }
+                b'"' | b'`' | b'\'' => self.skip_rhai_string(b),
+                b'/' if self.peek_at(1) == Some(b'/') => {
+                    while self.peek().is_some_and(|b| b != b'\n') {
+                        self.pos += 1;
+                    }
+                }
+                b'/' if self.peek_at(1) == Some(b'*') => {
+                    if !self.skip_block_comment() {
+                        break;
+                    }
+                }
+                _ => self.pos += 1,
+            }
+        }
+        self.diagnostics.push(
+            Diagnostic::error(
+                "E0107",
+                "unterminated `do` block",
+                self.span(open, open + 1),
+            )
+            .with_label("this `{` is never closed")
+            .with_hint(
+                "a `do` block runs to its matching `}`; check the braces and strings inside it",
+            ),
+        );
+        self.trouble(open);
+        self.pos = self.bytes.len();
+    }
+
+    /// Skips a Rhai string or character literal starting with `quote` at `pos`.
+    fn skip_rhai_string(&mut self, quote: u8) {
+        self.pos += 1;
+        while let Some(b) = self.peek() {
+            self.pos += 1;
+            if b == b'\\' {
+                self.pos += 1;
+            } else if b == quote {
+                return;
+            } else if b == b'\n' && quote != b'`' {
+                return;
+            }
+        }
+    }
+}
