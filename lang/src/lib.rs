@@ -16,7 +16,7 @@ pub mod prelude;
 pub mod render;
 pub mod source;
 pub mod span;
-mod suggest;
+pub mod suggest;
 
 pub use compile::{Compiled, compile};
 pub use diagnostic::{Diagnostic, Label, Severity, has_errors};
