@@ -1,0 +1,5 @@
+(define (problem bw-03)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3)
+  (:init (ontable b1) (on b3 b1) (on b2 b3) (clear b2) (handempty))
+  (:goal (and (on b2 b1))))

@@ -1,0 +1,5 @@
+(define (problem bw-04)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4)
+  (:init (ontable b2) (clear b2) (ontable b3) (clear b3) (ontable b1) (clear b1) (ontable b4) (clear b4) (handempty))
+  (:goal (and (on b1 b2) (on b3 b1))))

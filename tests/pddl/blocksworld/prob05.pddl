@@ -1,0 +1,5 @@
+(define (problem bw-05)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4 b5)
+  (:init (ontable b1) (on b5 b1) (clear b5) (ontable b2) (on b3 b2) (on b4 b3) (clear b4) (handempty))
+  (:goal (and (on b5 b4) (on b1 b5) (on b2 b1) (on b3 b2))))

@@ -1,0 +1,5 @@
+(define (problem bw-06)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4 b5 b6)
+  (:init (ontable b6) (on b5 b6) (clear b5) (ontable b4) (clear b4) (ontable b2) (clear b2) (ontable b1) (clear b1) (ontable b3) (clear b3) (handempty))
+  (:goal (and (on b4 b6) (on b5 b4))))

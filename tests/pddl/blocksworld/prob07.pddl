@@ -1,0 +1,5 @@
+(define (problem bw-07)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4 b5 b6 b7)
+  (:init (ontable b3) (on b6 b3) (on b5 b6) (on b1 b5) (on b7 b1) (clear b7) (ontable b4) (on b2 b4) (clear b2) (handempty))
+  (:goal (and (on b2 b5) (on b7 b2) (on b3 b4) (on b6 b3) (on b1 b6))))

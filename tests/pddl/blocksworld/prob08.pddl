@@ -1,0 +1,5 @@
+(define (problem bw-08)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8)
+  (:init (ontable b2) (on b7 b2) (on b5 b7) (on b3 b5) (on b8 b3) (clear b8) (ontable b4) (on b6 b4) (on b1 b6) (clear b1) (handempty))
+  (:goal (and (on b6 b2) (on b1 b6) (on b5 b7) (on b3 b5) (on b4 b3))))

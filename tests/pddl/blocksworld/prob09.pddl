@@ -1,0 +1,5 @@
+(define (problem bw-09)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9)
+  (:init (ontable b2) (on b9 b2) (on b6 b9) (on b7 b6) (on b5 b7) (on b8 b5) (on b4 b8) (on b3 b4) (clear b3) (ontable b1) (clear b1) (handempty))
+  (:goal (and (on b6 b9) (on b5 b6) (on b1 b5) (on b4 b1) (on b2 b4) (on b7 b2) (on b8 b7))))

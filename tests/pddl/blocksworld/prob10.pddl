@@ -1,0 +1,5 @@
+(define (problem bw-10)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10)
+  (:init (ontable b3) (on b9 b3) (on b10 b9) (clear b10) (ontable b5) (on b7 b5) (clear b7) (ontable b1) (on b8 b1) (on b6 b8) (on b2 b6) (clear b2) (ontable b4) (clear b4) (handempty))
+  (:goal (and (on b6 b4) (on b7 b8))))

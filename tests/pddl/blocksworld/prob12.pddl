@@ -1,0 +1,5 @@
+(define (problem bw-12)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12)
+  (:init (ontable b12) (on b2 b12) (on b9 b2) (on b10 b9) (on b1 b10) (clear b1) (ontable b8) (on b4 b8) (on b6 b4) (clear b6) (ontable b5) (clear b5) (ontable b7) (on b11 b7) (clear b11) (ontable b3) (clear b3) (handempty))
+  (:goal (and (on b12 b3) (on b7 b12) (on b2 b7) (on b4 b10) (on b5 b6) (on b9 b1) (on b8 b11))))

@@ -1,0 +1,5 @@
+(define (problem bw-14)
+  (:domain blocksworld-4ops)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14)
+  (:init (ontable b10) (on b3 b10) (on b12 b3) (on b2 b12) (on b6 b2) (on b13 b6) (clear b13) (ontable b8) (on b14 b8) (on b5 b14) (on b4 b5) (on b1 b4) (on b9 b1) (clear b9) (ontable b11) (on b7 b11) (clear b7) (handempty))
+  (:goal (and (on b2 b14) (on b5 b11) (on b6 b1) (on b3 b8) (on b9 b3))))

@@ -1,0 +1,5 @@
+(define (problem ferry-02)
+  (:domain ferry)
+  (:objects c0 c1 - car l0 l1 l2 - location)
+  (:init (at-ferry l0) (empty-ferry) (at c0 l2) (at c1 l0))
+  (:goal (and (at c0 l1) (at c1 l2))))

@@ -1,0 +1,5 @@
+(define (problem ferry-03)
+  (:domain ferry)
+  (:objects c0 c1 c2 - car l0 l1 l2 l3 - location)
+  (:init (at-ferry l3) (empty-ferry) (at c0 l1) (at c1 l2) (at c2 l0))
+  (:goal (and (at c0 l2) (at c1 l3) (at c2 l2))))

@@ -1,0 +1,5 @@
+(define (problem ferry-04)
+  (:domain ferry)
+  (:objects c0 c1 c2 c3 - car l0 l1 l2 l3 - location)
+  (:init (at-ferry l3) (empty-ferry) (at c0 l3) (at c1 l0) (at c2 l0) (at c3 l0))
+  (:goal (and (at c0 l0) (at c1 l2) (at c2 l2) (at c3 l3))))

@@ -1,0 +1,5 @@
+(define (problem ferry-05)
+  (:domain ferry)
+  (:objects c0 c1 c2 c3 c4 - car l0 l1 l2 l3 - location)
+  (:init (at-ferry l0) (empty-ferry) (at c0 l3) (at c1 l3) (at c2 l0) (at c3 l0) (at c4 l2))
+  (:goal (and (at c0 l1) (at c1 l0) (at c2 l3) (at c3 l2) (at c4 l1))))

@@ -1,0 +1,5 @@
+(define (problem ferry-06)
+  (:domain ferry)
+  (:objects c0 c1 c2 c3 c4 c5 - car l0 l1 l2 l3 l4 - location)
+  (:init (at-ferry l4) (empty-ferry) (at c0 l0) (at c1 l4) (at c2 l1) (at c3 l3) (at c4 l2) (at c5 l4))
+  (:goal (and (at c0 l2) (at c1 l2) (at c2 l2) (at c3 l0) (at c4 l4) (at c5 l2))))

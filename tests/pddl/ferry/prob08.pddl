@@ -1,0 +1,5 @@
+(define (problem ferry-08)
+  (:domain ferry)
+  (:objects c0 c1 c2 c3 c4 c5 c6 c7 - car l0 l1 l2 l3 l4 - location)
+  (:init (at-ferry l2) (empty-ferry) (at c0 l3) (at c1 l1) (at c2 l0) (at c3 l4) (at c4 l0) (at c5 l2) (at c6 l4) (at c7 l4))
+  (:goal (and (at c0 l0) (at c1 l3) (at c2 l4) (at c3 l2) (at c4 l4) (at c5 l1) (at c6 l1) (at c7 l3))))

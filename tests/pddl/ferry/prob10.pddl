@@ -1,0 +1,5 @@
+(define (problem ferry-10)
+  (:domain ferry)
+  (:objects c0 c1 c2 c3 c4 c5 c6 c7 c8 c9 - car l0 l1 l2 l3 l4 l5 - location)
+  (:init (at-ferry l5) (empty-ferry) (at c0 l4) (at c1 l5) (at c2 l4) (at c3 l0) (at c4 l3) (at c5 l3) (at c6 l5) (at c7 l1) (at c8 l1) (at c9 l3))
+  (:goal (and (at c0 l2) (at c1 l2) (at c2 l5) (at c3 l1) (at c4 l5) (at c5 l5) (at c6 l3) (at c7 l5) (at c8 l0) (at c9 l5))))

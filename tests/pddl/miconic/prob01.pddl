@@ -1,0 +1,5 @@
+(define (problem mic-01)
+  (:domain miconic)
+  (:objects p0 - passenger f0 f1 f2 - floor)
+  (:init (above f0 f1) (above f0 f2) (above f1 f2) (origin p0 f2) (destin p0 f0) (lift-at f0))
+  (:goal (and (served p0))))

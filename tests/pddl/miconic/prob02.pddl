@@ -1,0 +1,5 @@
+(define (problem mic-02)
+  (:domain miconic)
+  (:objects p0 p1 - passenger f0 f1 f2 f3 - floor)
+  (:init (above f0 f1) (above f0 f2) (above f0 f3) (above f1 f2) (above f1 f3) (above f2 f3) (origin p0 f0) (destin p0 f2) (origin p1 f2) (destin p1 f3) (lift-at f0))
+  (:goal (and (served p0) (served p1))))
