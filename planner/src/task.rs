@@ -52,6 +52,9 @@ pub struct Task {
     pub ops: Vec<Operator>,
     pub init: Vec<FactId>,
     pub goal: Vec<FactId>,
+    /// For each `goal` entry, the index of the goal literal in `Program::problem.goal` it came
+    /// from (so explanations can point at its span). Empty for hand-built tasks.
+    pub goal_src: Vec<usize>,
 }
 
 impl Task {
@@ -61,6 +64,32 @@ impl Task {
 
     pub fn op(&self, id: OpId) -> &Operator {
         &self.ops[id.idx()]
+    }
+
+    /// `a` and `b` may not share a step: one deletes what the other needs or adds, or they
+    /// share a `uses` resource. The one interference rule of the graph, packing and `validate`.
+    pub fn conflicts(&self, a: OpId, b: OpId) -> bool {
+        match (self.ops.get(a.idx()), self.ops.get(b.idx())) {
+            (Some(x), Some(y)) => x.conflicts_with(y),
+            _ => true,
+        }
+    }
+
+    /// Where goal number `i` came from in the program's goal list.
+    pub fn goal_source(&self, i: usize) -> Option<usize> {
+        self.goal_src.get(i).copied()
+    }
+}
+
+impl Operator {
+    /// See [`Task::conflicts`].
+    pub fn conflicts_with(&self, other: &Operator) -> bool {
+        let hits = |del: &[FactId], o: &Operator| {
+            del.iter().any(|d| o.pre.contains(d) || o.add.contains(d))
+        };
+        hits(&self.del, other)
+            || hits(&other.del, self)
+            || self.resources.iter().any(|r| other.resources.contains(r))
     }
 }
 

@@ -1,0 +1,197 @@
+//! Turning outcomes into text for people: plan steps with `Program::fmt_action`, the reason
+//! for "no plan" naming goal atoms (also as a `Diagnostic` on the goals' spans), statistics.
+//! Knows nothing of terminals or JSON; the root prints what this returns.
+
+use crate::solve::{Stats, Why};
+use crate::task::{FactId, Plan, Task};
+use lang::Diagnostic;
+use lang::model::Program;
+
+/// `pred(a, b)`, or `!pred(a, b)` for a complement fact.
+pub fn describe_fact(program: &Program, task: &Task, f: FactId) -> String {
+    match task.facts.get(f.idx()) {
+        Some(fact) => {
+            let atom = program.fmt_atom(fact.pred, &fact.args);
+            if fact.negated {
+                format!("!{atom}")
+            } else {
+                atom
+            }
+        }
+        None => format!("fact #{}", f.0),
+    }
+}
+
+/// One line per step: `step N  Action(args)`, parallel actions on following lines.
+pub fn render_plan(program: &Program, task: &Task, plan: &Plan) -> String {
+    let width = plan.steps.len().to_string().len();
+    let mut out = String::new();
+    for (i, step) in plan.steps.iter().enumerate() {
+        for (j, &o) in step.iter().enumerate() {
+            let op = task.op(o);
+            let label = if j == 0 {
+                format!("step {:>width$}", i + 1)
+            } else {
+                format!("     {:>width$}", "")
+            };
+            out.push_str(&format!(
+                "{label}  {}\n",
+                program.fmt_action(op.action, &op.args)
+            ));
+        }
+    }
+    out
+}
+
+fn names(program: &Program, task: &Task, goals: &[FactId]) -> String {
+    goals
+        .iter()
+        .map(|&g| describe_fact(program, task, g))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The reason there is no plan, in one or two sentences naming the goals.
+pub fn render_why(program: &Program, task: &Task, why: &Why) -> String {
+    match why {
+        Why::Unreachable { goals } => format!(
+            "no action can ever make {} true: {}",
+            if goals.len() == 1 {
+                "this goal"
+            } else {
+                "these goals"
+            },
+            names(program, task, goals)
+        ),
+        Why::Mutex { pairs } => {
+            let list: Vec<String> = pairs
+                .iter()
+                .map(|&(a, b)| {
+                    format!(
+                        "{} and {}",
+                        describe_fact(program, task, a),
+                        describe_fact(program, task, b)
+                    )
+                })
+                .collect();
+            format!(
+                "these goals exclude each other in every reachable state: {}",
+                list.join("; ")
+            )
+        }
+        Why::Memo { goals, level } => format!(
+            "these goals cannot all hold together: {} (the planning graph levelled off at level {level} and the failing goal sets stopped changing)",
+            names(program, task, goals)
+        ),
+        Why::Exhausted { goals, states } => format!(
+            "every reachable state ({states}) was explored and none satisfies all goals: {}",
+            names(program, task, goals)
+        ),
+    }
+}
+
+fn goals_of(why: &Why) -> Vec<FactId> {
+    match why {
+        Why::Unreachable { goals } | Why::Memo { goals, .. } | Why::Exhausted { goals, .. } => {
+            goals.clone()
+        }
+        Why::Mutex { pairs } => {
+            let mut v: Vec<FactId> = pairs.iter().flat_map(|&(a, b)| [a, b]).collect();
+            v.sort_unstable();
+            v.dedup();
+            v
+        }
+    }
+}
+
+/// "No plan" as a diagnostic on the goals' spans (codes E0601–E0604, docs/diagnostics.md).
+pub fn outcome_diagnostic(program: &Program, task: &Task, why: &Why) -> Diagnostic {
+    let code = match why {
+        Why::Unreachable { .. } => "E0601",
+        Why::Mutex { .. } => "E0602",
+        Why::Memo { .. } => "E0603",
+        Why::Exhausted { .. } => "E0604",
+    };
+    let goals = goals_of(why);
+    let span_of = |g: FactId| {
+        task.goal
+            .iter()
+            .position(|&x| x == g)
+            .and_then(|i| task.goal_source(i))
+            .and_then(|gi| program.problem.goal.get(gi))
+            .map(|lit| lit.atom.span)
+    };
+    let primary = goals
+        .first()
+        .and_then(|&g| span_of(g))
+        .unwrap_or(program.problem.span);
+    let first_label = match why {
+        Why::Unreachable { .. } => "no action adds this",
+        Why::Mutex { .. } | Why::Memo { .. } | Why::Exhausted { .. } => "this goal",
+    };
+    let mut d = Diagnostic::error(
+        code,
+        format!("no plan: {}", render_why(program, task, why)),
+        primary,
+    )
+    .with_label(first_label);
+    for &g in goals.iter().skip(1) {
+        if let Some(span) = span_of(g) {
+            let label = match why {
+                Why::Unreachable { .. } => "no action adds this either",
+                Why::Mutex { .. } | Why::Memo { .. } | Why::Exhausted { .. } => {
+                    "cannot hold together with the first"
+                }
+            };
+            d = d.with_secondary(span, label);
+        }
+    }
+    let hint = match why {
+        Why::Unreachable { .. } => {
+            "check the init facts the actions need (fixture relations such as corner90_at, reach) and the goal's spelling"
+        }
+        Why::Mutex { .. } | Why::Memo { .. } => {
+            "drop one of these goals, or add the objects or relations that would let them coexist"
+        }
+        Why::Exhausted { .. } => "drop a goal or add what the actions need",
+    };
+    d.with_hint(hint)
+}
+
+/// The statistics as `key value` lines.
+pub fn render_stats(stats: &Stats) -> String {
+    let mut out = String::new();
+    out.push_str(&format!(
+        "grounded       {} operators, {} facts\n",
+        stats.ops, stats.facts
+    ));
+    if stats.levels > 0 {
+        let off = stats
+            .level_off
+            .map_or("not yet".to_string(), |l| format!("at level {l}"));
+        out.push_str(&format!(
+            "graph          {} levels (levelled off {off}), {} mutex pairs, {:.1} MiB\n",
+            stats.levels,
+            stats.mutex_pairs,
+            stats.graph_bytes as f64 / (1 << 20) as f64
+        ));
+        out.push_str(&format!(
+            "lower bound    {} steps (resource landmarks)\n",
+            stats.lower_bound
+        ));
+    }
+    out.push_str(&format!(
+        "search         {} nodes, {} memo hits, {} memo entries\n",
+        stats.nodes, stats.memo_hits, stats.memo_size
+    ));
+    for (engine, note) in &stats.attempts {
+        out.push_str(&format!("engine {:<8} {note}\n", engine.name()));
+    }
+    let phases: Vec<String> = stats
+        .phases
+        .iter()
+        .map(|(n, d)| format!("{n} {:.1} ms", d.as_secs_f64() * 1000.0))
+        .collect();
+    out.push_str(&format!("time           {}\n", phases.join(", ")));
+    out
+}

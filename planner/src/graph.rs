@@ -1,0 +1,340 @@
+//! The planning graph: fact levels with no-ops, the three mutex kinds (interference,
+//! competing needs, inconsistent support) plus shared `uses` resources, and level-off.
+//! Fact mutexes are stored as one bit matrix of non-mutex pairs per level; action mutexes
+//! are decided on demand from them. Knows nothing of search order or memos.
+
+use crate::bits::{BitMatrix, BitSet};
+use crate::budget::Budget;
+use crate::solve::Limit;
+use crate::task::{FactId, OpId, Task};
+
+/// Facts reachable from the initial state ignoring deletes.
+pub fn relaxed_reachable(task: &Task) -> BitSet {
+    let n = task.facts.len();
+    let mut reach = BitSet::new(n);
+    let mut users: Vec<Vec<u32>> = vec![Vec::new(); n];
+    let mut missing: Vec<usize> = Vec::with_capacity(task.ops.len());
+    for (oi, op) in task.ops.iter().enumerate() {
+        missing.push(op.pre.len());
+        for p in &op.pre {
+            if let Some(u) = users.get_mut(p.idx()) {
+                u.push(oi as u32);
+            }
+        }
+    }
+    let mut queue: Vec<FactId> = task.init.clone();
+    for f in &task.init {
+        reach.insert(f.idx());
+    }
+    let mut ready: Vec<usize> = (0..task.ops.len()).filter(|&o| missing[o] == 0).collect();
+    loop {
+        while let Some(f) = queue.pop() {
+            for &o in users.get(f.idx()).map_or(&[][..], Vec::as_slice) {
+                if let Some(m) = missing.get_mut(o as usize) {
+                    *m -= 1;
+                    if *m == 0 {
+                        ready.push(o as usize);
+                    }
+                }
+            }
+        }
+        let Some(o) = ready.pop() else { break };
+        for f in task.ops.get(o).map_or(&[][..], |op| op.add.as_slice()) {
+            if !reach.contains(f.idx()) {
+                reach.insert(f.idx());
+                queue.push(*f);
+            }
+        }
+    }
+    reach
+}
+
+struct Level {
+    facts: BitSet,
+    /// `nonmutex[p][q]`: p and q may hold together at this level (diagonal set for members).
+    nonmutex: BitMatrix,
+}
+
+/// A planning graph over a task, built level by level on demand.
+pub struct Graph<'t> {
+    task: &'t Task,
+    levels: Vec<Level>,
+    /// First fact level where a fact appears (`u32::MAX`: not yet).
+    pub fact_level: Vec<u32>,
+    /// First fact level at which an operator's preconditions hold pairwise non-mutex: the
+    /// operator can run in step `op_level + 1` (`u32::MAX`: not yet).
+    pub op_level: Vec<u32>,
+    /// Achievers of each fact, ordered by `op_level` then id.
+    pub achievers: Vec<Vec<OpId>>,
+    level_off: Option<usize>,
+    available: Vec<OpId>,
+    resource_ids: Vec<lang::model::ObjectId>,
+    by_resource: Vec<Vec<u32>>,
+    /// Some two operators share no resource, so pairs of real operators must be examined.
+    pairs_possible: bool,
+}
+
+impl<'t> Graph<'t> {
+    pub fn new(task: &'t Task) -> Graph<'t> {
+        let n = task.facts.len();
+        let mut facts = BitSet::new(n);
+        let mut nonmutex = BitMatrix::new(n);
+        let mut fact_level = vec![u32::MAX; n];
+        for f in &task.init {
+            facts.insert(f.idx());
+            fact_level[f.idx()] = 0;
+        }
+        for p in facts.iter() {
+            for q in facts.iter() {
+                nonmutex.set(p, q);
+            }
+        }
+        let mut achievers: Vec<Vec<OpId>> = vec![Vec::new(); n];
+        for (oi, op) in task.ops.iter().enumerate() {
+            for f in &op.add {
+                if let Some(a) = achievers.get_mut(f.idx()) {
+                    a.push(OpId(oi as u32));
+                }
+            }
+        }
+        let mut resource_ids: Vec<lang::model::ObjectId> =
+            task.ops.iter().flat_map(|o| o.resources.clone()).collect();
+        resource_ids.sort_unstable();
+        resource_ids.dedup();
+        let mut by_resource: Vec<Vec<u32>> = vec![Vec::new(); resource_ids.len()];
+        for (oi, op) in task.ops.iter().enumerate() {
+            for r in &op.resources {
+                if let Ok(ri) = resource_ids.binary_search(r) {
+                    by_resource[ri].push(oi as u32);
+                }
+            }
+        }
+        let common = task.ops.first().map_or(Vec::new(), |first| {
+            first
+                .resources
+                .iter()
+                .copied()
+                .filter(|r| task.ops.iter().all(|o| o.resources.contains(r)))
+                .collect()
+        });
+        Graph {
+            task,
+            pairs_possible: common.is_empty() && task.ops.len() > 1,
+            resource_ids,
+            levels: vec![Level { facts, nonmutex }],
+            fact_level,
+            op_level: vec![u32::MAX; task.ops.len()],
+            achievers,
+            level_off: None,
+            available: Vec::new(),
+            by_resource,
+        }
+    }
+
+    /// Bytes one more level would take.
+    pub fn level_bytes(&self) -> usize {
+        self.levels
+            .first()
+            .map_or(0, |l| l.nonmutex.bytes() + l.facts.n_words() * 8)
+    }
+
+    pub fn bytes(&self) -> usize {
+        self.levels.len() * self.level_bytes()
+    }
+
+    /// Fact levels built so far minus one (the highest level index).
+    pub fn last(&self) -> usize {
+        self.levels.len() - 1
+    }
+
+    /// The level at which the graph stopped changing, once known.
+    pub fn level_off(&self) -> Option<usize> {
+        self.level_off
+    }
+
+    fn at(&self, level: usize) -> &Level {
+        let i = level.min(self.levels.len() - 1);
+        &self.levels[i]
+    }
+
+    pub fn has_fact(&self, f: FactId, level: usize) -> bool {
+        self.at(level).facts.contains(f.idx())
+    }
+
+    pub fn fact_mutex(&self, p: FactId, q: FactId, level: usize) -> bool {
+        let l = self.at(level);
+        !l.nonmutex.get(p.idx(), q.idx())
+    }
+
+    /// Operator available in step `step` (between fact levels `step - 1` and `step`).
+    pub fn op_in_step(&self, o: OpId, step: usize) -> bool {
+        step >= 1
+            && self
+                .op_level
+                .get(o.idx())
+                .is_some_and(|&l| (l as usize) < step)
+    }
+
+    /// Two operators may not share step `step`.
+    pub fn ops_mutex(&self, a: OpId, b: OpId, step: usize) -> bool {
+        if self.task.conflicts(a, b) {
+            return true;
+        }
+        let (x, y) = (self.task.op(a), self.task.op(b));
+        x.pre
+            .iter()
+            .any(|&p| y.pre.iter().any(|&q| self.fact_mutex(p, q, step - 1)))
+    }
+
+    /// The no-op of `g` and operator `o` may not share step `step`.
+    pub fn noop_mutex(&self, g: FactId, o: OpId, step: usize) -> bool {
+        let op = self.task.op(o);
+        op.del.contains(&g) || op.pre.iter().any(|&p| self.fact_mutex(g, p, step - 1))
+    }
+
+    /// Fact mutex pairs at a level (unordered pairs of present facts).
+    pub fn mutex_pairs(&self, level: usize) -> usize {
+        let l = self.at(level);
+        let present: Vec<usize> = l.facts.iter().collect();
+        let mut non = 0usize;
+        for &p in &present {
+            let row = l.nonmutex.row(p);
+            non += row
+                .iter()
+                .zip(l.facts.words())
+                .map(|(a, b)| (a & b).count_ones() as usize)
+                .sum::<usize>();
+        }
+        let n = present.len();
+        (n * n - non) / 2
+    }
+
+    /// Builds levels up to `level` (or level-off). `Err` on a limit.
+    pub fn build_to(&mut self, level: usize, budget: &Budget) -> Result<(), Limit> {
+        while self.levels.len() <= level && self.level_off.is_none() {
+            budget.check()?;
+            budget.check_memory(self.bytes() + 3 * self.level_bytes())?;
+            self.extend(budget)?;
+        }
+        Ok(())
+    }
+
+    fn extend(&mut self, budget: &Budget) -> Result<(), Limit> {
+        let task = self.task;
+        let n = task.facts.len();
+        let i = self.levels.len() - 1;
+        let prev = &self.levels[i];
+        // New operators whose preconditions are present and pairwise non-mutex at level i.
+        for (oi, op) in task.ops.iter().enumerate() {
+            if self.op_level[oi] != u32::MAX {
+                continue;
+            }
+            let present = op.pre.iter().all(|p| prev.facts.contains(p.idx()));
+            let ok = present
+                && op.pre.iter().enumerate().all(|(a, &p)| {
+                    op.pre[a + 1..]
+                        .iter()
+                        .all(|&q| prev.nonmutex.get(p.idx(), q.idx()))
+                });
+            if ok {
+                self.op_level[oi] = i as u32;
+                self.available.push(OpId(oi as u32));
+            }
+        }
+        // Witnesses of non-mutex pairs: an operator with the no-ops it is compatible with.
+        let mut witness = BitMatrix::new(n);
+        let mut compat: Vec<BitSet> = Vec::with_capacity(self.available.len());
+        let mut facts = prev.facts.clone();
+        for (k, &o) in self.available.iter().enumerate() {
+            if k % 4096 == 0 {
+                budget.check()?;
+            }
+            let op = task.op(o);
+            let mut c = prev.facts.clone();
+            for p in &op.pre {
+                for (w, r) in c.words_mut().iter_mut().zip(prev.nonmutex.row(p.idx())) {
+                    *w &= r;
+                }
+            }
+            for d in &op.del {
+                c.remove(d.idx());
+            }
+            for a in &op.add {
+                c.insert(a.idx());
+                facts.insert(a.idx());
+            }
+            for a in &op.add {
+                for (w, r) in witness.row_mut(a.idx()).iter_mut().zip(c.words()) {
+                    *w |= r;
+                }
+            }
+            if self.pairs_possible {
+                compat.push(c);
+            }
+        }
+        // Pairs of real operators that may run together (only across different resources).
+        if self.pairs_possible {
+            let n_av = self.available.len();
+            let mut av_index = vec![u32::MAX; task.ops.len()];
+            for (k, &o) in self.available.iter().enumerate() {
+                av_index[o.idx()] = k as u32;
+            }
+            let mut blocked = vec![u32::MAX; n_av];
+            for k1 in 0..n_av {
+                if k1 % 256 == 0 {
+                    budget.check()?;
+                }
+                let o1 = self.available[k1];
+                let op1 = task.op(o1);
+                let mut n_blocked = 0usize;
+                for r in &op1.resources {
+                    if let Ok(ri) = self.resource_ids.binary_search(r) {
+                        for &o in &self.by_resource[ri] {
+                            let k = av_index[o as usize];
+                            if k != u32::MAX && blocked[k as usize] != k1 as u32 {
+                                blocked[k as usize] = k1 as u32;
+                                n_blocked += 1;
+                            }
+                        }
+                    }
+                }
+                if n_blocked >= n_av {
+                    continue;
+                }
+                let c1 = &compat[k1];
+                for k2 in (k1 + 1)..n_av {
+                    if blocked[k2] == k1 as u32 {
+                        continue;
+                    }
+                    let op2 = task.op(self.available[k2]);
+                    let fits = op2.pre.iter().all(|p| c1.contains(p.idx()))
+                        && !op2.add.iter().any(|a| op1.del.contains(a))
+                        && !op1.conflicts_with(op2);
+                    if fits {
+                        for a in &op1.add {
+                            for b in &op2.add {
+                                witness.set(a.idx(), b.idx());
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let mut nonmutex = prev.nonmutex.clone();
+        nonmutex.or_symmetric(&witness);
+        for f in facts.iter() {
+            nonmutex.set(f, f);
+        }
+        for f in facts.iter() {
+            if self.fact_level[f] == u32::MAX {
+                self.fact_level[f] = (i + 1) as u32;
+            }
+        }
+        if facts == prev.facts && nonmutex == prev.nonmutex {
+            self.level_off = Some(i);
+            return Ok(());
+        }
+        self.levels.push(Level { facts, nonmutex });
+        Ok(())
+    }
+}

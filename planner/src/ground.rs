@@ -1,0 +1,607 @@
+//! Grounding a checked `Program` into a STRIPS `Task`: actions are instantiated by joining
+//! their preconditions against static facts and the relaxed-reachable fluents (a fixpoint),
+//! statics and `==`/`!=` are folded away, negative preconditions become complement facts,
+//! and what is unreachable or irrelevant to the goal is pruned. Knows no search.
+
+use crate::join::{AtomTable, EqTest, JoinAtom, JoinSpec, join};
+use crate::task::{Fact, FactId, Operator, Task};
+use lang::model::{ActionId, Condition, ObjectId, PredId, Program, Term};
+use std::collections::{HashMap, HashSet};
+use std::fmt;
+
+/// Why a program could not be grounded.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum GroundError {
+    /// More operators than the limit would be instantiated.
+    TooLarge { ops: usize, limit: usize },
+    /// The model is inconsistent (an id out of range, a wrong arity): a front-end bug.
+    BadModel(String),
+}
+
+impl fmt::Display for GroundError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            GroundError::TooLarge { ops, limit } => write!(
+                f,
+                "grounding would create more than {limit} operators (stopped at {ops}); the problem is too large"
+            ),
+            GroundError::BadModel(m) => write!(f, "inconsistent model: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for GroundError {}
+
+/// Default bound on the number of grounded operators.
+pub const MAX_OPS: usize = 5_000_000;
+
+/// Grounds with the default operator limit.
+pub fn ground(program: &Program) -> Result<Task, GroundError> {
+    ground_with_limit(program, MAX_OPS)
+}
+
+type AtomId = u32;
+
+struct RawOp {
+    action: ActionId,
+    args: Vec<ObjectId>,
+    pre: Vec<AtomId>,
+    neg_pre: Vec<AtomId>,
+    add: Vec<AtomId>,
+    del: Vec<AtomId>,
+}
+
+#[derive(Default)]
+struct Atoms {
+    map: HashMap<(PredId, Vec<ObjectId>), AtomId>,
+    list: Vec<(PredId, Vec<ObjectId>)>,
+}
+
+impl Atoms {
+    fn intern(&mut self, pred: PredId, args: Vec<ObjectId>) -> AtomId {
+        if let Some(&id) = self.map.get(&(pred, args.clone())) {
+            return id;
+        }
+        let id = self.list.len() as AtomId;
+        self.list.push((pred, args.clone()));
+        self.map.insert((pred, args), id);
+        id
+    }
+}
+
+fn check_model(program: &Program) -> Result<(), GroundError> {
+    let dom = &program.domain;
+    let n_obj = program.problem.objects.len();
+    let atom_ok = |pred: PredId, n_args: usize| {
+        dom.preds
+            .get(pred.idx())
+            .is_some_and(|p| p.params.len() == n_args)
+    };
+    for a in &dom.actions {
+        let term_ok = |t: &Term| match *t {
+            Term::Param(i) => (i as usize) < a.params.len(),
+            Term::Object(o) => o.idx() < n_obj,
+        };
+        let lits = a
+            .eff
+            .iter()
+            .map(|l| &l.atom)
+            .chain(a.pre.iter().filter_map(|c| match c {
+                Condition::Lit(l) => Some(&l.atom),
+                Condition::Eq { .. } => None,
+            }));
+        for atom in lits {
+            if !atom_ok(atom.pred, atom.args.len()) || !atom.args.iter().all(term_ok) {
+                return Err(GroundError::BadModel(format!(
+                    "an atom of action {} does not fit its predicate",
+                    a.name
+                )));
+            }
+        }
+        if a.uses.iter().any(|&u| u as usize >= a.params.len())
+            || a.params.iter().any(|p| p.ty.idx() >= dom.types.len())
+        {
+            return Err(GroundError::BadModel(format!(
+                "action {} names a missing parameter or type",
+                a.name
+            )));
+        }
+    }
+    let ground_atoms = program
+        .problem
+        .init
+        .iter()
+        .chain(program.problem.goal.iter().map(|g| &g.atom));
+    for g in ground_atoms {
+        if !atom_ok(g.pred, g.args.len()) || g.args.iter().any(|o| o.idx() >= n_obj) {
+            return Err(GroundError::BadModel(
+                "an init or goal atom does not fit its predicate".into(),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Grounds, stopping with `TooLarge` past `max_ops` operators.
+pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, GroundError> {
+    check_model(program)?;
+    let dom = &program.domain;
+    let prob = &program.problem;
+    let n_preds = dom.preds.len();
+
+    // Which predicates can change, which are only ever goals, which appear negated.
+    let mut fluent = vec![false; n_preds];
+    let mut in_pre = vec![false; n_preds];
+    let mut negated_somewhere = vec![false; n_preds];
+    for a in &dom.actions {
+        for e in &a.eff {
+            fluent[e.atom.pred.idx()] = true;
+        }
+        for c in &a.pre {
+            if let Condition::Lit(l) = c {
+                in_pre[l.atom.pred.idx()] = true;
+                if !l.positive {
+                    negated_somewhere[l.atom.pred.idx()] = true;
+                }
+            }
+        }
+    }
+    for g in &prob.goal {
+        if !g.positive {
+            negated_somewhere[g.atom.pred.idx()] = true;
+        }
+    }
+
+    let mut atoms = Atoms::default();
+    // Goal atoms first, so that goal facts get the first ids, in goal order.
+    let mut goal_table: Vec<AtomTable> = vec![AtomTable::default(); n_preds];
+    for g in &prob.goal {
+        if fluent[g.atom.pred.idx()] {
+            atoms.intern(g.atom.pred, g.atom.args.clone());
+            if g.positive {
+                goal_table[g.atom.pred.idx()].insert(g.atom.args.clone());
+            }
+        }
+    }
+    let mut static_table: Vec<AtomTable> = vec![AtomTable::default(); n_preds];
+    let mut reached: Vec<AtomTable> = vec![AtomTable::default(); n_preds];
+    let mut init_atoms: Vec<AtomId> = Vec::new();
+    for a in &prob.init {
+        if fluent[a.pred.idx()] {
+            reached[a.pred.idx()].insert(a.args.clone());
+            init_atoms.push(atoms.intern(a.pred, a.args.clone()));
+        } else {
+            static_table[a.pred.idx()].insert(a.args.clone());
+        }
+    }
+
+    // Per-type membership, computed once.
+    let type_members: Vec<Vec<bool>> = (0..dom.types.len())
+        .map(|t| {
+            prob.objects
+                .iter()
+                .map(|o| dom.is_subtype(o.ty, lang::model::TypeId(t as u32)))
+                .collect()
+        })
+        .collect();
+
+    let mut seen: HashSet<(ActionId, Vec<ObjectId>)> = HashSet::new();
+    let mut raw: Vec<RawOp> = Vec::new();
+    loop {
+        let before = raw.len();
+        for (ai, action) in dom.actions.iter().enumerate() {
+            let action_id = ActionId(ai as u32);
+            let domain: Vec<Vec<bool>> = action
+                .params
+                .iter()
+                .map(|p| type_members.get(p.ty.idx()).cloned().unwrap_or_default())
+                .collect();
+            let eqs: Vec<EqTest> = action
+                .pre
+                .iter()
+                .filter_map(|c| match *c {
+                    Condition::Eq { a, b, equal, .. } => Some(EqTest { a, b, equal }),
+                    Condition::Lit(_) => None,
+                })
+                .collect();
+            let spec = JoinSpec {
+                domain: &domain,
+                eqs: &eqs,
+            };
+            let mut base: Vec<JoinAtom> = Vec::new();
+            for c in &action.pre {
+                if let Condition::Lit(l) = c
+                    && l.positive
+                {
+                    let p = l.atom.pred.idx();
+                    let table = if fluent[p] {
+                        &reached[p]
+                    } else {
+                        &static_table[p]
+                    };
+                    base.push(JoinAtom {
+                        args: &l.atom.args,
+                        table,
+                    });
+                }
+            }
+            let adds: Vec<&lang::model::Atom> = action
+                .eff
+                .iter()
+                .filter(|e| e.positive)
+                .map(|e| &e.atom)
+                .collect();
+            let goal_driven = !adds.is_empty()
+                && adds
+                    .iter()
+                    .all(|a| !in_pre[a.pred.idx()] && !negated_somewhere[a.pred.idx()])
+                && action
+                    .eff
+                    .iter()
+                    .filter(|e| !e.positive)
+                    .all(|e| !negated_somewhere[e.atom.pred.idx()]);
+            let mut found: Vec<Vec<ObjectId>> = Vec::new();
+            let mut over = false;
+            let mut collect = |args: &[ObjectId]| {
+                if seen.contains(&(action_id, args.to_vec())) {
+                    return true;
+                }
+                let negs_ok = action.pre.iter().all(|c| match c {
+                    Condition::Lit(l) if !l.positive && !fluent[l.atom.pred.idx()] => {
+                        let g = ground_args(&l.atom.args, args);
+                        !static_table[l.atom.pred.idx()].contains(&g)
+                    }
+                    _ => true,
+                });
+                if negs_ok {
+                    seen.insert((action_id, args.to_vec()));
+                    found.push(args.to_vec());
+                    if raw.len() + found.len() > max_ops {
+                        over = true;
+                        return false;
+                    }
+                }
+                true
+            };
+            if goal_driven {
+                for add in &adds {
+                    let mut with_goal: Vec<JoinAtom> = Vec::with_capacity(base.len() + 1);
+                    with_goal.push(JoinAtom {
+                        args: &add.args,
+                        table: &goal_table[add.pred.idx()],
+                    });
+                    with_goal.extend(base.iter().map(|j| JoinAtom {
+                        args: j.args,
+                        table: j.table,
+                    }));
+                    if !join(&spec, &with_goal, &mut collect) {
+                        break;
+                    }
+                }
+            } else {
+                join(&spec, &base, &mut collect);
+            }
+            if over {
+                return Err(GroundError::TooLarge {
+                    ops: raw.len() + found.len(),
+                    limit: max_ops,
+                });
+            }
+            drop(base);
+            for args in found {
+                let mut op = RawOp {
+                    action: action_id,
+                    args: args.clone(),
+                    pre: Vec::new(),
+                    neg_pre: Vec::new(),
+                    add: Vec::new(),
+                    del: Vec::new(),
+                };
+                for c in &action.pre {
+                    if let Condition::Lit(l) = c
+                        && fluent[l.atom.pred.idx()]
+                    {
+                        let id = atoms.intern(l.atom.pred, ground_args(&l.atom.args, &args));
+                        if l.positive {
+                            op.pre.push(id)
+                        } else {
+                            op.neg_pre.push(id)
+                        }
+                    }
+                }
+                for e in &action.eff {
+                    let g = ground_args(&e.atom.args, &args);
+                    if e.positive {
+                        reached[e.atom.pred.idx()].insert(g.clone());
+                        op.add.push(atoms.intern(e.atom.pred, g));
+                    } else {
+                        op.del.push(atoms.intern(e.atom.pred, g));
+                    }
+                }
+                raw.push(op);
+            }
+        }
+        if raw.len() == before {
+            break;
+        }
+    }
+    Ok(compile(program, &atoms, &raw, &init_atoms, &fluent))
+}
+
+fn ground_args(terms: &[Term], args: &[ObjectId]) -> Vec<ObjectId> {
+    terms
+        .iter()
+        .map(|t| match *t {
+            Term::Object(o) => o,
+            Term::Param(i) => args.get(i as usize).copied().unwrap_or(ObjectId(0)),
+        })
+        .collect()
+}
+
+/// Removes repeats, keeping first occurrences in place (preconditions keep schema order,
+/// which the landmark analysis relies on).
+fn ordered_dedup(v: Vec<u32>) -> Vec<u32> {
+    let mut out: Vec<u32> = Vec::with_capacity(v.len());
+    for x in v {
+        if !out.contains(&x) {
+            out.push(x);
+        }
+    }
+    out
+}
+
+fn sorted_dedup(mut v: Vec<u32>) -> Vec<u32> {
+    v.sort_unstable();
+    v.dedup();
+    v
+}
+
+/// Complement facts, the STRIPS operators, reachability and relevance pruning, renumbering.
+fn compile(
+    program: &Program,
+    atoms: &Atoms,
+    raw: &[RawOp],
+    init_atoms: &[AtomId],
+    fluent: &[bool],
+) -> Task {
+    let prob = &program.problem;
+    let dom = &program.domain;
+    let n_atoms = atoms.list.len();
+    // Fact ids before renumbering: atom i is fact i; the complement of atom i is n_atoms + slot.
+    let mut neg_slot: HashMap<AtomId, u32> = HashMap::new();
+    let mut neg_order: Vec<AtomId> = Vec::new();
+    let mut need_neg = |a: AtomId, neg_slot: &mut HashMap<AtomId, u32>| -> u32 {
+        if let Some(&s) = neg_slot.get(&a) {
+            return n_atoms as u32 + s;
+        }
+        let s = neg_order.len() as u32;
+        neg_order.push(a);
+        neg_slot.insert(a, s);
+        n_atoms as u32 + s
+    };
+    for op in raw {
+        for &a in &op.neg_pre {
+            need_neg(a, &mut neg_slot);
+        }
+    }
+    // Goals: fluent atoms (or complements); statics folded, false ones kept as facts no one adds.
+    let mut extra_facts: Vec<Fact> = Vec::new();
+    let mut goal_old: Vec<(u32, usize)> = Vec::new();
+    let static_init: HashSet<(PredId, &[ObjectId])> = prob
+        .init
+        .iter()
+        .filter(|a| !fluent[a.pred.idx()])
+        .map(|a| (a.pred, a.args.as_slice()))
+        .collect();
+    let mut pending_static: Vec<(Fact, usize)> = Vec::new();
+    for (gi, g) in prob.goal.iter().enumerate() {
+        let p = g.atom.pred;
+        if fluent[p.idx()] {
+            let a = atoms.map.get(&(p, g.atom.args.clone())).copied();
+            if let Some(a) = a {
+                let id = if g.positive {
+                    a
+                } else {
+                    need_neg(a, &mut neg_slot)
+                };
+                goal_old.push((id, gi));
+            }
+        } else {
+            let holds = static_init.contains(&(p, g.atom.args.as_slice())) == g.positive;
+            if !holds {
+                pending_static.push((
+                    Fact {
+                        pred: p,
+                        args: g.atom.args.clone(),
+                        negated: !g.positive,
+                    },
+                    gi,
+                ));
+            }
+        }
+    }
+    let n_old = n_atoms + neg_order.len();
+    for (fact, gi) in pending_static {
+        goal_old.push(((n_old + extra_facts.len()) as u32, gi));
+        extra_facts.push(fact);
+    }
+    let n_total = n_old + extra_facts.len();
+
+    // STRIPS operators over old ids.
+    let neg_of = |a: AtomId| neg_slot.get(&a).map(|s| n_atoms as u32 + s);
+    let mut ops: Vec<(usize, Vec<u32>, Vec<u32>, Vec<u32>)> = Vec::with_capacity(raw.len());
+    for (ri, op) in raw.iter().enumerate() {
+        let mut pre: Vec<u32> = op.pre.clone();
+        pre.extend(op.neg_pre.iter().filter_map(|&a| neg_of(a)));
+        let add_set: HashSet<AtomId> = op.add.iter().copied().collect();
+        let mut add: Vec<u32> = op.add.clone();
+        let mut del: Vec<u32> = op
+            .del
+            .iter()
+            .copied()
+            .filter(|a| !add_set.contains(a))
+            .collect();
+        let del_atoms = del.clone();
+        add.extend(del_atoms.iter().filter_map(|&a| neg_of(a)));
+        del.extend(op.add.iter().filter_map(|&a| neg_of(a)));
+        ops.push((ri, ordered_dedup(pre), sorted_dedup(add), sorted_dedup(del)));
+    }
+    let init_set: HashSet<AtomId> = init_atoms.iter().copied().collect();
+    let mut init_old: Vec<u32> = init_atoms.to_vec();
+    for (s, &a) in neg_order.iter().enumerate() {
+        if !init_set.contains(&a) {
+            init_old.push(n_atoms as u32 + s as u32);
+        }
+    }
+    let init_old = sorted_dedup(init_old);
+
+    // Forward relaxed reachability.
+    let mut reach = vec![false; n_total];
+    let mut users: Vec<Vec<u32>> = vec![Vec::new(); n_total];
+    let mut missing: Vec<usize> = Vec::with_capacity(ops.len());
+    for (oi, (_, pre, _, _)) in ops.iter().enumerate() {
+        missing.push(pre.len());
+        for &p in pre {
+            users[p as usize].push(oi as u32);
+        }
+    }
+    let mut queue: Vec<u32> = Vec::new();
+    let mut op_reached = vec![false; ops.len()];
+    for &f in &init_old {
+        reach[f as usize] = true;
+        queue.push(f);
+    }
+    let mut ready: Vec<usize> = (0..ops.len()).filter(|&o| missing[o] == 0).collect();
+    loop {
+        while let Some(f) = queue.pop() {
+            for &o in &users[f as usize] {
+                let m = &mut missing[o as usize];
+                *m -= 1;
+                if *m == 0 {
+                    ready.push(o as usize);
+                }
+            }
+        }
+        let Some(o) = ready.pop() else { break };
+        if op_reached[o] {
+            continue;
+        }
+        op_reached[o] = true;
+        for &f in &ops[o].2 {
+            if !reach[f as usize] {
+                reach[f as usize] = true;
+                queue.push(f);
+            }
+        }
+    }
+
+    // Backward relevance from the goals.
+    let mut achievers: Vec<Vec<u32>> = vec![Vec::new(); n_total];
+    for (oi, (_, _, add, _)) in ops.iter().enumerate() {
+        if op_reached[oi] {
+            for &f in add {
+                achievers[f as usize].push(oi as u32);
+            }
+        }
+    }
+    let mut relevant = vec![false; n_total];
+    let mut op_relevant = vec![false; ops.len()];
+    let mut stack: Vec<u32> = Vec::new();
+    for &(g, _) in &goal_old {
+        if !relevant[g as usize] {
+            relevant[g as usize] = true;
+            stack.push(g);
+        }
+    }
+    while let Some(f) = stack.pop() {
+        for &o in &achievers[f as usize] {
+            if !op_relevant[o as usize] {
+                op_relevant[o as usize] = true;
+                for &p in &ops[o as usize].1 {
+                    if !relevant[p as usize] {
+                        relevant[p as usize] = true;
+                        stack.push(p);
+                    }
+                }
+            }
+        }
+    }
+
+    // Renumber: kept facts in old-id order (goal atoms were interned first).
+    let mut new_id = vec![u32::MAX; n_total];
+    let mut facts: Vec<Fact> = Vec::new();
+    for old in 0..n_total {
+        if !relevant[old] {
+            continue;
+        }
+        new_id[old] = facts.len() as u32;
+        let fact = if old < n_atoms {
+            let (pred, args) = &atoms.list[old];
+            Fact {
+                pred: *pred,
+                args: args.clone(),
+                negated: false,
+            }
+        } else if old < n_old {
+            let (pred, args) = &atoms.list[neg_order[old - n_atoms] as usize];
+            Fact {
+                pred: *pred,
+                args: args.clone(),
+                negated: true,
+            }
+        } else {
+            extra_facts[old - n_old].clone()
+        };
+        facts.push(fact);
+    }
+    let map = |v: &[u32]| -> Vec<FactId> {
+        v.iter()
+            .filter_map(|&f| {
+                new_id
+                    .get(f as usize)
+                    .copied()
+                    .filter(|&n| n != u32::MAX)
+                    .map(FactId)
+            })
+            .collect()
+    };
+    let mut task_ops: Vec<Operator> = Vec::new();
+    for (oi, (ri, pre, add, del)) in ops.iter().enumerate() {
+        if !op_relevant[oi] {
+            continue;
+        }
+        let r = &raw[*ri];
+        let action = dom.action(r.action);
+        let mut resources: Vec<ObjectId> = action
+            .uses
+            .iter()
+            .filter_map(|&u| r.args.get(u as usize).copied())
+            .collect();
+        resources.sort_unstable();
+        resources.dedup();
+        task_ops.push(Operator {
+            action: r.action,
+            args: r.args.clone(),
+            pre: map(pre),
+            add: map(add),
+            del: map(del),
+            resources,
+        });
+    }
+    let mut goal = Vec::new();
+    let mut goal_src = Vec::new();
+    for &(g, gi) in &goal_old {
+        let id = FactId(new_id[g as usize]);
+        if !goal.contains(&id) {
+            goal.push(id);
+            goal_src.push(gi);
+        }
+    }
+    Task {
+        facts,
+        ops: task_ops,
+        init: map(&init_old),
+        goal,
+        goal_src,
+    }
+}

@@ -1,0 +1,230 @@
+//! Instantiating one action schema by joining its positive atoms against tables of ground
+//! tuples, most selective atom first: never the cartesian product of the parameter types.
+//! Knows nothing of which tables are static or reachable; the grounder decides that.
+
+use lang::model::{ObjectId, Term};
+use std::collections::{HashMap, HashSet};
+
+/// The ground argument tuples of one predicate, with an index per (position, object).
+#[derive(Debug, Default, Clone)]
+pub struct AtomTable {
+    pub tuples: Vec<Vec<ObjectId>>,
+    set: HashSet<Vec<ObjectId>>,
+    index: HashMap<(u32, ObjectId), Vec<u32>>,
+}
+
+impl AtomTable {
+    /// Adds a tuple; false when it was already there.
+    pub fn insert(&mut self, args: Vec<ObjectId>) -> bool {
+        if self.set.contains(&args) {
+            return false;
+        }
+        let at = self.tuples.len() as u32;
+        for (pos, &o) in args.iter().enumerate() {
+            self.index.entry((pos as u32, o)).or_default().push(at);
+        }
+        self.set.insert(args.clone());
+        self.tuples.push(args);
+        true
+    }
+
+    pub fn contains(&self, args: &[ObjectId]) -> bool {
+        self.set.contains(args)
+    }
+
+    pub fn len(&self) -> usize {
+        self.tuples.len()
+    }
+
+    fn with(&self, pos: usize, o: ObjectId) -> &[u32] {
+        self.index.get(&(pos as u32, o)).map_or(&[], Vec::as_slice)
+    }
+}
+
+/// One atom to join: its argument terms and the table it must match.
+pub struct JoinAtom<'a> {
+    pub args: &'a [Term],
+    pub table: &'a AtomTable,
+}
+
+/// `a == b` or `a != b` between two terms, checked as soon as both are bound.
+#[derive(Clone, Copy, Debug)]
+pub struct EqTest {
+    pub a: Term,
+    pub b: Term,
+    pub equal: bool,
+}
+
+/// The fixed part of a join: parameter domains and equality tests.
+pub struct JoinSpec<'a> {
+    /// `domain[param][object]`: the object has the parameter's type.
+    pub domain: &'a [Vec<bool>],
+    pub eqs: &'a [EqTest],
+}
+
+/// Calls `emit` once per binding of all parameters that matches every atom and equality.
+/// Parameters no atom binds range over their type. Returns false when `emit` asked to stop.
+pub fn join(
+    spec: &JoinSpec,
+    atoms: &[JoinAtom],
+    emit: &mut dyn FnMut(&[ObjectId]) -> bool,
+) -> bool {
+    let n = spec.domain.len();
+    let mut binding: Vec<Option<ObjectId>> = vec![None; n];
+    let mut done = vec![false; atoms.len()];
+    step(spec, atoms, &mut binding, &mut done, emit)
+}
+
+fn value(binding: &[Option<ObjectId>], t: Term) -> Option<ObjectId> {
+    match t {
+        Term::Object(o) => Some(o),
+        Term::Param(i) => binding.get(i as usize).copied().flatten(),
+    }
+}
+
+fn eqs_ok(spec: &JoinSpec, binding: &[Option<ObjectId>]) -> bool {
+    spec.eqs
+        .iter()
+        .all(|e| match (value(binding, e.a), value(binding, e.b)) {
+            (Some(x), Some(y)) => (x == y) == e.equal,
+            _ => true,
+        })
+}
+
+/// Candidate tuple indices for an atom under the current binding, and their count.
+fn candidates<'t>(atom: &JoinAtom<'t>, binding: &[Option<ObjectId>]) -> Option<&'t [u32]> {
+    let mut best: Option<&[u32]> = None;
+    for (pos, &t) in atom.args.iter().enumerate() {
+        if let Some(o) = value(binding, t) {
+            let list = atom.table.with(pos, o);
+            if best.is_none_or(|b| list.len() < b.len()) {
+                best = Some(list);
+            }
+        }
+    }
+    best
+}
+
+fn step(
+    spec: &JoinSpec,
+    atoms: &[JoinAtom],
+    binding: &mut Vec<Option<ObjectId>>,
+    done: &mut Vec<bool>,
+    emit: &mut dyn FnMut(&[ObjectId]) -> bool,
+) -> bool {
+    // Pick the not-yet-joined atom with the fewest candidate tuples.
+    let mut pick: Option<(usize, usize)> = None;
+    for (ai, atom) in atoms.iter().enumerate() {
+        if done.get(ai).copied().unwrap_or(true) {
+            continue;
+        }
+        let cost = candidates(atom, binding).map_or(atom.table.len(), <[u32]>::len);
+        if pick.is_none_or(|(_, c)| cost < c) {
+            pick = Some((ai, cost));
+        }
+    }
+    let Some((ai, _)) = pick else {
+        return enumerate_free(spec, binding, 0, emit);
+    };
+    let Some(atom) = atoms.get(ai) else {
+        return true;
+    };
+    if let Some(d) = done.get_mut(ai) {
+        *d = true;
+    }
+    let all: Vec<u32>;
+    let list: &[u32] = match candidates(atom, binding) {
+        Some(l) => l,
+        None => {
+            all = (0..atom.table.len() as u32).collect();
+            &all
+        }
+    };
+    let mut newly: Vec<usize> = Vec::with_capacity(atom.args.len());
+    let mut keep_going = true;
+    for &ti in list {
+        let Some(tuple) = atom.table.tuples.get(ti as usize) else {
+            continue;
+        };
+        newly.clear();
+        let mut ok = tuple.len() == atom.args.len();
+        for (&t, &o) in atom.args.iter().zip(tuple) {
+            if !ok {
+                break;
+            }
+            match t {
+                Term::Object(c) => ok = c == o,
+                Term::Param(p) => {
+                    let p = p as usize;
+                    match binding.get(p).copied().flatten() {
+                        Some(b) => ok = b == o,
+                        None => {
+                            let typed = spec
+                                .domain
+                                .get(p)
+                                .and_then(|d| d.get(o.idx()))
+                                .copied()
+                                .unwrap_or(false);
+                            if typed {
+                                if let Some(slot) = binding.get_mut(p) {
+                                    *slot = Some(o);
+                                }
+                                newly.push(p);
+                            } else {
+                                ok = false;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        if ok && eqs_ok(spec, binding) && !step(spec, atoms, binding, done, emit) {
+            keep_going = false;
+        }
+        for &p in &newly {
+            if let Some(slot) = binding.get_mut(p) {
+                *slot = None;
+            }
+        }
+        if !keep_going {
+            break;
+        }
+    }
+    if let Some(d) = done.get_mut(ai) {
+        *d = false;
+    }
+    keep_going
+}
+
+/// Binds the parameters no atom mentions, each over its type, then emits.
+fn enumerate_free(
+    spec: &JoinSpec,
+    binding: &mut Vec<Option<ObjectId>>,
+    from: usize,
+    emit: &mut dyn FnMut(&[ObjectId]) -> bool,
+) -> bool {
+    let Some(p) = (from..binding.len()).find(|&p| binding.get(p).copied().flatten().is_none())
+    else {
+        let args: Vec<ObjectId> = binding.iter().map(|b| b.unwrap_or(ObjectId(0))).collect();
+        return emit(&args);
+    };
+    let domain = spec.domain.get(p).map_or(&[][..], Vec::as_slice);
+    for (oi, &typed) in domain.iter().enumerate() {
+        if !typed {
+            continue;
+        }
+        if let Some(slot) = binding.get_mut(p) {
+            *slot = Some(ObjectId(oi as u32));
+        }
+        if eqs_ok(spec, binding) && !enumerate_free(spec, binding, p + 1, emit) {
+            if let Some(slot) = binding.get_mut(p) {
+                *slot = None;
+            }
+            return false;
+        }
+    }
+    if let Some(slot) = binding.get_mut(p) {
+        *slot = None;
+    }
+    true
+}
