@@ -515,3 +515,56 @@ fn the_written_text_of_a_small_typed_domain() {
 "
     );
 }
+
+// ---------------------------------------------------------------- the diagnostics index
+
+#[test]
+fn every_code_is_listed_in_the_index_and_used() {
+    let docs = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/diagnostics.md"),
+    )
+    .expect("docs/diagnostics.md");
+    let section = docs
+        .split("## PDDL (E04xx, W04xx)")
+        .nth(1)
+        .and_then(|s| s.split("\n## ").next())
+        .expect("the PDDL section");
+    let mut sources =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/pddl.rs"))
+            .expect("src/pddl.rs");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/pddl");
+    for e in std::fs::read_dir(&src).expect("src/pddl") {
+        sources.push_str(&std::fs::read_to_string(e.expect("entry").path()).expect("source"));
+    }
+    for (code, meaning) in pddl::CODES {
+        let severity = if code.starts_with('E') {
+            "error"
+        } else {
+            "warning"
+        };
+        let line = format!("- `{code}` {severity}: {meaning}.");
+        assert!(section.contains(&line), "docs/diagnostics.md lacks: {line}");
+        assert!(
+            sources.contains(&format!("\"{code}\"")),
+            "{code} is never emitted"
+        );
+    }
+    assert_eq!(
+        section.matches("- `").count(),
+        pddl::CODES.len(),
+        "one line per code, no more"
+    );
+}
+
+#[test]
+fn a_metric_without_costs_is_ignored_with_a_warning() {
+    let problem = TINY_PROBLEM.replace(
+        "(:goal (q o))",
+        "(:goal (q o)) (:metric minimize (total-time))",
+    );
+    let out = check_diagnostics(TINY_DOMAIN, &problem);
+    assert_eq!(
+        out,
+        "W0405 p1:74 `:metric` is ignored: asmplan looks for plans with few steps"
+    );
+}
