@@ -4,7 +4,11 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
 #[derive(Parser, Debug)]
-#[command(name = "asmplan", version, about = "Plan, program and simulate robot welding assemblies")]
+#[command(
+    name = "asmplan",
+    version,
+    about = "Plan, program and simulate robot welding assemblies"
+)]
 pub struct Cli {
     /// When to colour diagnostics (NO_COLOR is respected with `auto`).
     #[arg(long, value_enum, default_value_t = ColorChoice::Auto, global = true)]

@@ -5,6 +5,7 @@ mod cli;
 mod commands;
 mod exit;
 mod pipeline;
+mod repl;
 
 use clap::Parser;
 use std::process::ExitCode;
@@ -13,7 +14,11 @@ fn main() -> ExitCode {
     let cli = match cli::Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
-            let code = if e.use_stderr() { exit::USAGE } else { exit::OK };
+            let code = if e.use_stderr() {
+                exit::USAGE
+            } else {
+                exit::OK
+            };
             let _ = e.print();
             return ExitCode::from(code);
         }

@@ -14,7 +14,8 @@ pub fn use_color(choice: ColorChoice) -> bool {
         ColorChoice::Always => true,
         ColorChoice::Never => false,
         ColorChoice::Auto => {
-            std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()) && std::io::stderr().is_terminal()
+            std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+                && std::io::stderr().is_terminal()
         }
     }
 }
@@ -27,7 +28,8 @@ pub enum Input {
 }
 
 fn is_pddl(path: &Path) -> bool {
-    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("pddl"))
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("pddl"))
 }
 
 /// Group command-line files into inputs: `.pddl` files pair up in order (domain, problem).
@@ -58,7 +60,8 @@ pub fn inputs(files: &[PathBuf]) -> Result<Vec<Input>, String> {
 
 /// Read a file as text; a missing or unreadable file is a one-line error.
 pub fn read(path: &Path) -> Result<String, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {}", path.display(), io_reason(&e)))?;
+    let bytes = std::fs::read(path)
+        .map_err(|e| format!("cannot read {}: {}", path.display(), io_reason(&e)))?;
     // Invalid UTF-8 becomes U+FFFD so that the parser reports it at its place.
     Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
@@ -124,7 +127,10 @@ pub fn load(files: &[PathBuf], color: bool) -> Result<(SourceDb, Program), u8> {
         exit::USAGE
     })?;
     let [input] = inputs.as_slice() else {
-        eprintln!("error: expected one .asm file or one PDDL domain and problem, got {} inputs", inputs.len());
+        eprintln!(
+            "error: expected one .asm file or one PDDL domain and problem, got {} inputs",
+            inputs.len()
+        );
         return Err(exit::USAGE);
     };
     let compiled = compile(input).map_err(|e| {

@@ -27,7 +27,9 @@ pub fn run(args: &CheckArgs, color: bool) -> u8 {
             code = exit::INPUT;
         }
         if args.json {
-            if let serde_json::Value::Array(items) = lang::render::render_json(&compiled.db, &compiled.diagnostics) {
+            if let serde_json::Value::Array(items) =
+                lang::render::render_json(&compiled.db, &compiled.diagnostics)
+            {
                 json.extend(items);
             }
         } else {
@@ -39,7 +41,10 @@ pub fn run(args: &CheckArgs, color: bool) -> u8 {
                 pipeline::Input::Pddl { problem, .. } => problem.display().to_string(),
             };
             if errors == 0 {
-                eprintln!("{name}: ok ({warnings} warning{})", if warnings == 1 { "" } else { "s" });
+                eprintln!(
+                    "{name}: ok ({warnings} warning{})",
+                    if warnings == 1 { "" } else { "s" }
+                );
             } else {
                 eprintln!(
                     "{name}: {errors} error{}, {warnings} warning{}",

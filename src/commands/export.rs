@@ -15,13 +15,20 @@ pub fn run(args: &crate::cli::ExportArgs, color: bool) -> u8 {
     if !args.force {
         for path in [&domain_path, &problem_path] {
             if path.exists() {
-                eprintln!("error: {} exists; refusing to overwrite it (use --force)", path.display());
+                eprintln!(
+                    "error: {} exists; refusing to overwrite it (use --force)",
+                    path.display()
+                );
                 return exit::USAGE;
             }
         }
     }
     if let Err(e) = std::fs::create_dir_all(&args.pddl) {
-        eprintln!("error: cannot create {}: {}", args.pddl.display(), pipeline::io_reason(&e));
+        eprintln!(
+            "error: cannot create {}: {}",
+            args.pddl.display(),
+            pipeline::io_reason(&e)
+        );
         return exit::USAGE;
     }
     let (domain, problem) = lang::pddl::write(&program);
@@ -41,7 +48,11 @@ pub fn run(args: &crate::cli::ExportArgs, color: bool) -> u8 {
 
 fn write_file(path: &PathBuf, text: &str) -> Result<(), u8> {
     std::fs::write(path, text).map_err(|e| {
-        eprintln!("error: cannot write {}: {}", path.display(), pipeline::io_reason(&e));
+        eprintln!(
+            "error: cannot write {}: {}",
+            path.display(),
+            pipeline::io_reason(&e)
+        );
         exit::USAGE
     })
 }

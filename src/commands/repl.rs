@@ -1,6 +1,5 @@
-//! `asmplan repl` (being built; see its issue).
+//! `asmplan repl`: hands over to the REPL module.
 
-pub fn run(_args: &crate::cli::ReplArgs, _color: bool) -> u8 {
-    eprintln!("error: `asmplan repl` is not available in this build yet");
-    crate::exit::USAGE
+pub fn run(args: &crate::cli::ReplArgs, color: bool) -> u8 {
+    crate::repl::run(args, color)
 }

@@ -7,3 +7,4 @@ mod pddl;
 mod plan;
 mod run;
 mod support;
+mod tidy;

@@ -1,0 +1,173 @@
+//! The REPL commands that call the heavy stages: `:plan` (planner), `:lower` (stdlib),
+//! `:run` (sim) and `:rhai` (the sandboxed runtime against a live robot).
+
+use super::session::{Planned, Reply, Session};
+use super::state;
+
+impl Session {
+    pub(super) fn plan(&mut self, args: &str) -> Reply {
+        let Some(base) = self.program.clone() else {
+            return Reply::say("no problem loaded: use :load FILE");
+        };
+        let mut opts = planner::Options {
+            cancel: Some(self.cancel.clone()),
+            ..planner::Options::default()
+        };
+        let mut words = args.split_whitespace();
+        while let Some(w) = words.next() {
+            match w {
+                "--optimal" => opts.optimal = true,
+                "--engine" => match words
+                    .next()
+                    .and_then(|e| planner::ENGINES.iter().find(|x| x.0 == e))
+                {
+                    Some(e) => opts.engine = e.1,
+                    None => return Reply::say("error: --engine takes auto, graphplan, ff or bfs"),
+                },
+                "--timeout" => match words
+                    .next()
+                    .and_then(|t| t.parse::<f64>().ok())
+                    .filter(|t| *t > 0.0)
+                {
+                    Some(t) => opts.timeout = Some(std::time::Duration::from_secs_f64(t)),
+                    None => return Reply::say("error: --timeout takes a number of seconds"),
+                },
+                other => {
+                    return Reply::say(format!(
+                        "error: unknown :plan option `{other}` (--optimal, --engine E, --timeout S)"
+                    ));
+                }
+            }
+        }
+        let mut program = state::with_state(&base, &self.state);
+        program.problem.goal = self.goal.clone();
+        let task = match planner::ground(&program) {
+            Ok(t) => t,
+            Err(e) => return Reply::say(format!("error: {e}")),
+        };
+        let outcome = planner::solve(&task, &opts);
+        self.planned = None;
+        match outcome {
+            planner::Outcome::Solved {
+                plan,
+                engine,
+                optimal,
+                stats,
+            } => {
+                let n = plan.steps.len();
+                let summary = format!(
+                    "plan: {n} step{}, {} action{} ({}{}) in {:.1} ms",
+                    if n == 1 { "" } else { "s" },
+                    plan.n_actions(),
+                    if plan.n_actions() == 1 { "" } else { "s" },
+                    engine.name(),
+                    if optimal {
+                        ", step count proven optimal"
+                    } else {
+                        ""
+                    },
+                    stats.total_time().as_secs_f64() * 1e3
+                );
+                let text = format!(
+                    "{summary}\n{}",
+                    planner::render_plan(&program, &task, &plan).trim_end()
+                );
+                self.set_failure(None);
+                self.planned = Some(Planned {
+                    task,
+                    plan,
+                    program,
+                    history: Vec::new(),
+                    summary,
+                });
+                Reply::say(text)
+            }
+            planner::Outcome::Unsolvable { why, .. } => {
+                let reason = planner::render_why(&program, &task, &why);
+                self.set_failure(Some(format!("no plan: {reason}")));
+                Reply::say(format!(
+                    "no plan: {reason}\n(:explain repeats this; :explain ACTION(args) tests one action)"
+                ))
+            }
+            planner::Outcome::LimitReached { limit, .. } => {
+                let text = format!("stopped before an answer: {limit:?}");
+                self.set_failure(Some(text.clone()));
+                Reply::say(text)
+            }
+        }
+    }
+
+    fn lowered(&self) -> Result<stdlib::lower::Program, Reply> {
+        let Some(p) = &self.planned else {
+            return Err(Reply::say("no plan yet: use :plan"));
+        };
+        let opts = stdlib::lower::LowerOptions {
+            source_name: None,
+            sources: Some(&self.db),
+            planner: None,
+        };
+        stdlib::lower::lower_with(&p.program, &p.task, &p.plan, &opts).map_err(|e| match e {
+            stdlib::lower::LowerError::DoBlocks(d) => Reply::say(self.render(&d)),
+            other => Reply::say(format!("error: {other}")),
+        })
+    }
+
+    pub(super) fn lower(&mut self) -> Reply {
+        match self.lowered() {
+            Ok(program) => Reply::say(program.script.trim_end().to_string()),
+            Err(r) => r,
+        }
+    }
+
+    pub(super) fn run(&mut self) -> Reply {
+        let lowered = match self.lowered() {
+            Ok(p) => p,
+            Err(r) => return r,
+        };
+        Reply::say(format!(
+            "the physics sandbox is not in this build yet; the script has {} lines",
+            lowered.script.lines().count()
+        ))
+    }
+
+    pub(super) fn rhai(&mut self, expr: &str) -> Reply {
+        if expr.is_empty() {
+            return Reply::say(
+                "usage: :rhai EXPR, e.g. :rhai pick_and_place(arm, tray, f1, tube1)",
+            );
+        }
+        let Some(program) = &self.program else {
+            return Reply::say("no problem loaded: use :load FILE");
+        };
+        let scene = stdlib::lower::scene_of(program);
+        // Every object is bound to a variable of its (Rhai-safe) name, as in lowered scripts.
+        let names: Vec<&str> = scene.objects.iter().map(|o| o.name.as_str()).collect();
+        let idents = stdlib::names::unique_identifiers(names.iter().copied(), &[]);
+        let mut script = String::new();
+        for (ident, name) in idents.iter().zip(&names) {
+            script.push_str(&format!("let {ident} = object({name:?});\n"));
+        }
+        let prefix_lines = script.lines().count();
+        script.push_str(expr);
+        script.push('\n');
+        let robot = self
+            .live_robot
+            .get_or_insert_with(|| stdlib::RecordingRobot::new(&scene));
+        let before = robot.render().lines().count();
+        let result = stdlib::runtime::run(&script, robot, &scene, &stdlib::Limits::default());
+        let calls: Vec<String> = robot
+            .render()
+            .lines()
+            .skip(before)
+            .map(str::to_string)
+            .collect();
+        match result {
+            Ok(_) if calls.is_empty() => Reply::say("ok"),
+            Ok(_) => Reply::say(calls.join("\n")),
+            Err(mut e) => {
+                e.line = e.line.map(|l| l.saturating_sub(prefix_lines));
+                Reply::say(format!("error: {e}"))
+            }
+        }
+    }
+}
