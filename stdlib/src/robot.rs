@@ -30,7 +30,13 @@ pub type RobotResult = Result<(), RobotError>;
 /// Lengths are millimetres. Handles index the `SceneSpec` the robot was built from.
 pub trait Robot {
     /// Pick `object` out of place `from` and set it into place `to`.
-    fn pick_and_place(&mut self, robot: Handle, from: Handle, to: Handle, object: Handle) -> RobotResult;
+    fn pick_and_place(
+        &mut self,
+        robot: Handle,
+        from: Handle,
+        to: Handle,
+        object: Handle,
+    ) -> RobotResult;
     /// Shift a placed object along the table's x axis.
     fn offset_x(&mut self, object: Handle, mm: f64) -> RobotResult;
     /// Shift a placed object along the table's y axis.
@@ -47,6 +53,11 @@ pub trait Robot {
     }
     /// A plan step ends: a barrier; the robot may check the cell here.
     fn end_step(&mut self, _step: usize) -> RobotResult {
+        Ok(())
+    }
+    /// Within step `step`, the commands that follow (until the next `begin_track` or
+    /// `end_step`) are `robot`'s track; tracks of one step may run concurrently.
+    fn begin_track(&mut self, _step: usize, _robot: Handle) -> RobotResult {
         Ok(())
     }
     /// A message from the script (`log(..)`, `print(..)`).

@@ -23,6 +23,32 @@ pub enum Kind {
     Other,
 }
 
+impl Kind {
+    /// The name scripts use for the kind (`kind(obj)` returns it).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Kind::Robot => "robot",
+            Kind::Container => "container",
+            Kind::Fastener => "fastener",
+            Kind::Tube => "tube",
+            Kind::Other => "other",
+        }
+    }
+
+    /// The kind called `name` (the inverse of `as_str`).
+    pub fn from_name(name: &str) -> Option<Kind> {
+        [
+            Kind::Robot,
+            Kind::Container,
+            Kind::Fastener,
+            Kind::Tube,
+            Kind::Other,
+        ]
+        .into_iter()
+        .find(|k| k.as_str() == name)
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneObject {
     pub name: String,

@@ -1,0 +1,306 @@
+//! Check-time for `do` blocks: each block is compiled as the function the lowering will write
+//! (its parameters the only variables), then every call in it is checked against the catalogue.
+//! Problems become diagnostics at their place in the `.asm` file. Nothing is run.
+
+use crate::catalogue::{self, CATALOGUE, FnSpec, ParamType};
+use crate::engine::{self, Limits};
+use crate::names;
+use lang::Diagnostic;
+use lang::model::{Action, DoBlock, Program};
+use lang::span::Span;
+use rhai::{ASTNode, Expr, ParseErrorType, Position};
+
+/// Diagnostic codes of this module (documented in docs/diagnostics.md).
+pub const E_SYNTAX: &str = "E0501";
+pub const E_UNKNOWN_FN: &str = "E0502";
+pub const E_ARITY: &str = "E0503";
+pub const E_UNKNOWN_VAR: &str = "E0504";
+pub const E_SANDBOX: &str = "E0505";
+pub const E_ARG_TYPE: &str = "E0506";
+
+/// Compile and check every `do` block of the program's domain.
+pub fn check_do_blocks(program: &Program) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    for action in &program.domain.actions {
+        if let Some(body) = &action.body {
+            out.extend(check_block(action, body));
+        }
+    }
+    out
+}
+
+/// The Rhai text of the function the lowering writes for `action` with `body`, with the body
+/// starting on line 2, column 1 (so positions map straight back into the block).
+pub fn wrapper(fn_name: &str, action: &Action, body: &str) -> String {
+    let params: Vec<String> = action
+        .params
+        .iter()
+        .map(|p| names::identifier(&p.name))
+        .collect();
+    format!("fn {fn_name}({}) {{\n{body}\n}}\n", params.join(", "))
+}
+
+fn check_block(action: &Action, body: &DoBlock) -> Vec<Diagnostic> {
+    let engine = engine::sandboxed(&Limits::default());
+    let script = wrapper("do_block", action, &body.text);
+    let ast = match engine.compile(&script) {
+        Ok(ast) => ast,
+        Err(e) => return vec![parse_diagnostic(action, body, &e)],
+    };
+    let mut out = Vec::new();
+    ast.walk(&mut |path: &[ASTNode]| {
+        let call = match path.last() {
+            Some(ASTNode::Expr(Expr::FnCall(call, pos))) if !call.is_operator_call() => {
+                Some((call, *pos, 0))
+            }
+            Some(ASTNode::Expr(Expr::MethodCall(call, pos))) => Some((call, *pos, 1)),
+            _ => None,
+        };
+        if let Some((call, pos, receiver)) = call {
+            let args: Vec<&Expr> = call.args.iter().collect();
+            if let Some(d) = check_call(action, body, &call.name, &args, receiver, pos) {
+                out.push(d);
+            }
+        }
+        true
+    });
+    out
+}
+
+fn check_call(
+    action: &Action,
+    body: &DoBlock,
+    name: &str,
+    args: &[&Expr],
+    receiver: usize,
+    pos: Position,
+) -> Option<Diagnostic> {
+    let span = span_at(body, pos, name.len());
+    let Some(spec) = catalogue::lookup(name) else {
+        let mut d = Diagnostic::error(
+            E_UNKNOWN_FN,
+            format!("unknown robot function `{name}`"),
+            span,
+        )
+        .with_label("not in the robot API")
+        .with_secondary(
+            action.name_span,
+            format!("in the `do` block of `{}`", action.name),
+        );
+        d = match catalogue::suggest(name) {
+            Some(s) => d.with_hint(format!("did you mean `{s}`? ({})", signature(s))),
+            None => d.with_hint(
+                "a `do` block can call only the robot API functions listed in docs/robot-api.md",
+            ),
+        };
+        return Some(d);
+    };
+    if !spec.in_do_blocks() {
+        return Some(
+            Diagnostic::error(
+                E_SANDBOX,
+                format!("`{name}` belongs to the lowered program; a `do` block may not call it"),
+                span,
+            )
+            .with_label("program structure, not a robot command")
+            .with_hint("steps, tracks and the scene are written by `asmplan lower`"),
+        );
+    }
+    let given = args.len() + receiver;
+    if given != spec.arity() {
+        return Some(
+            Diagnostic::error(
+                E_ARITY,
+                format!(
+                    "`{name}` takes {} argument{}, this call gives {given}",
+                    spec.arity(),
+                    if spec.arity() == 1 { "" } else { "s" }
+                ),
+                span,
+            )
+            .with_label(format!("expected {}", spec.signature()))
+            .with_hint(spec.doc),
+        );
+    }
+    for (i, arg) in args.iter().enumerate() {
+        let param = spec.params[i + receiver];
+        if let Some((what, apos)) = literal_kind(arg)
+            && !accepts(param.ty, what)
+        {
+            let aspan = span_at(body, apos, 1);
+            return Some(
+                Diagnostic::error(
+                    E_ARG_TYPE,
+                    format!(
+                        "argument `{}` of `{name}` must be {}, not {what}",
+                        param.name,
+                        type_word(param.ty)
+                    ),
+                    aspan,
+                )
+                .with_label(format!("{what} here"))
+                .with_hint(format!("{} — {}", spec.signature(), spec.doc)),
+            );
+        }
+    }
+    None
+}
+
+fn signature(name: &str) -> String {
+    catalogue::lookup(name).map_or_else(|| name.to_string(), FnSpec::signature)
+}
+
+/// The kind of a literal argument, for a type check that needs no running.
+// Rhai's `Expr` is `#[non_exhaustive]`: a catch-all arm is required.
+#[allow(clippy::wildcard_enum_match_arm)]
+fn literal_kind(e: &Expr) -> Option<(&'static str, Position)> {
+    match e {
+        Expr::IntegerConstant(_, p) | Expr::FloatConstant(_, p) => Some(("a number", *p)),
+        Expr::StringConstant(_, p) | Expr::InterpolatedString(_, p) => Some(("a string", *p)),
+        Expr::BoolConstant(_, p) => Some(("a boolean", *p)),
+        Expr::Array(_, p) => Some(("an array", *p)),
+        Expr::Map(_, p) => Some(("a map", *p)),
+        Expr::Unit(p) => Some(("`()`", *p)),
+        _ => None,
+    }
+}
+
+fn accepts(ty: ParamType, what: &str) -> bool {
+    match ty {
+        ParamType::Object => false,
+        ParamType::Number | ParamType::Int => what == "a number",
+        ParamType::Text => what == "a string",
+        ParamType::Map => what == "a map",
+        ParamType::Names => what == "an array",
+        ParamType::Any => true,
+    }
+}
+
+fn type_word(ty: ParamType) -> &'static str {
+    match ty {
+        ParamType::Object => "an object (a parameter or `object(\"name\")`)",
+        ParamType::Number => "a number",
+        ParamType::Int => "a whole number",
+        ParamType::Text => "a string",
+        ParamType::Map => "a map",
+        ParamType::Names => "an array of names",
+        ParamType::Any => "a value",
+    }
+}
+
+// Rhai's `ParseErrorType` is `#[non_exhaustive]`: a catch-all arm is required.
+#[allow(clippy::wildcard_enum_match_arm)]
+fn parse_diagnostic(action: &Action, body: &DoBlock, e: &rhai::ParseError) -> Diagnostic {
+    let span = span_at(body, e.1, 1);
+    let params: Vec<&str> = action.params.iter().map(|p| p.name.as_str()).collect();
+    match &*e.0 {
+        ParseErrorType::VariableUndefined(v) => {
+            let mut d = Diagnostic::error(
+                E_UNKNOWN_VAR,
+                format!("unknown variable `{v}` in a `do` block"),
+                span_at(body, e.1, v.len()),
+            )
+            .with_label("not a parameter of the action")
+            .with_secondary(
+                action.name_span,
+                format!("`{}` has parameters {}", action.name, params.join(", ")),
+            );
+            d = match lang::suggest::closest(v, params.iter().copied()) {
+                Some(p) => d.with_hint(format!("did you mean `{p}`?")),
+                None => d.with_hint("a `do` block sees only its action's parameters; name other objects with object(\"name\")"),
+            };
+            d
+        }
+        ParseErrorType::Reserved(w) if w == "import" || w == "export" => Diagnostic::error(
+            E_SANDBOX,
+            format!("`{w}` is not available in a `do` block"),
+            span_at(body, e.1, w.len()),
+        )
+        .with_label("the sandbox has no modules or files")
+        .with_hint("robot programs can call only the robot API (docs/robot-api.md)"),
+        ParseErrorType::BadInput(rhai::LexError::ImproperSymbol(s, _)) if s == "eval" => {
+            Diagnostic::error(
+                E_SANDBOX,
+                "`eval` is disabled in robot programs",
+                span_at(body, e.1, 4),
+            )
+            .with_label("disabled in the sandbox")
+        }
+        ParseErrorType::FnMissingBody(_) | ParseErrorType::UnexpectedEOF => {
+            // The wrapper's closing brace was taken: the block itself is unbalanced.
+            Diagnostic::error(
+                E_SYNTAX,
+                format!("Rhai syntax error in a `do` block: {}", e.0),
+                end_span(body),
+            )
+            .with_label("the block ends here")
+            .with_secondary(
+                action.name_span,
+                format!("in the `do` block of `{}`", action.name),
+            )
+        }
+        other => {
+            let past_end =
+                e.1.line()
+                    .is_some_and(|l| l > body.text.lines().count() + 1);
+            let span = if past_end { end_span(body) } else { span };
+            Diagnostic::error(
+                E_SYNTAX,
+                format!("Rhai syntax error in a `do` block: {other}"),
+                span,
+            )
+            .with_label("here")
+            .with_secondary(
+                action.name_span,
+                format!("in the `do` block of `{}`", action.name),
+            )
+        }
+    }
+}
+
+fn end_span(body: &DoBlock) -> Span {
+    Span {
+        file: body.span.file,
+        start: body.span.end,
+        end: body.span.end,
+    }
+}
+
+/// The `.asm` span of a position in the wrapper (body on line 2), `len` bytes long (clipped).
+pub fn span_at(body: &DoBlock, pos: Position, len: usize) -> Span {
+    let (Some(line), col) = (pos.line(), pos.position().unwrap_or(1)) else {
+        return body.span;
+    };
+    let text = &body.text;
+    if line < 2 {
+        return Span {
+            end: body.span.start,
+            ..body.span
+        };
+    }
+    let mut offset = 0usize;
+    for (i, l) in text.split_inclusive('\n').enumerate() {
+        if i + 2 == line {
+            let in_line: usize = l
+                .chars()
+                .take(col.saturating_sub(1))
+                .map(char::len_utf8)
+                .sum();
+            let start = offset + in_line;
+            let rest = l.len().saturating_sub(in_line);
+            let len = len.min(rest.max(1)).min(text.len().saturating_sub(start));
+            return Span::new(
+                body.span.file,
+                body.span.start as usize + start,
+                body.span.start as usize + start + len,
+            );
+        }
+        offset += l.len();
+    }
+    end_span(body)
+}
+
+/// Every catalogue name a `do` block may call (for tests and completion).
+pub fn do_block_functions() -> impl Iterator<Item = &'static FnSpec> {
+    CATALOGUE.iter().filter(|f| f.in_do_blocks())
+}
