@@ -1,1 +1,236 @@
-//! CLI tests: pddl.
+//! CLI tests: PDDL in and out — `export` (files, refusal to overwrite, `--force`), `check` on
+//! PDDL files (an `:adl` file says what is unsupported and where), and the round trip
+//! `.asm` → PDDL → model giving the same grounded task as the `.asm` directly.
+
+use crate::support::{asmplan, code, root, stderr, stdout};
+use lang::SourceDb;
+use lang::model::Program;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("asmplan-cli-pddl-{}-{name}", std::process::id()));
+    let _ = fs::remove_dir_all(&dir);
+    dir
+}
+
+fn examples() -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = fs::read_dir(root().join("examples"))
+        .expect("examples/")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "asm"))
+        .collect();
+    files.sort();
+    files
+}
+
+fn compile_asm(path: &Path) -> Program {
+    let mut db = SourceDb::new();
+    let file = db.add(
+        path.display().to_string(),
+        fs::read_to_string(path).expect("example"),
+    );
+    let compiled = lang::compile(&mut db, file, stdlib::prelude_sources());
+    compiled
+        .program
+        .unwrap_or_else(|| panic!("{} compiles: {:?}", path.display(), compiled.diagnostics))
+}
+
+fn read_pddl(domain: &str, problem: &str) -> Program {
+    let mut db = SourceDb::new();
+    let d = db.add("domain.pddl", domain);
+    let p = db.add("problem.pddl", problem);
+    let (program, diags) = lang::pddl::read(&db, d, p);
+    assert!(
+        diags.is_empty(),
+        "the export reads back without diagnostics: {diags:#?}\n{domain}\n{problem}"
+    );
+    program.expect("a program")
+}
+
+/// The grounded task as sorted strings, names lower-cased (PDDL is case-insensitive).
+fn task_strings(program: &Program) -> Vec<String> {
+    let task = planner::ground(program).expect("grounds");
+    let fact = |f: planner::FactId| {
+        let fact = task.fact(f);
+        let s = program.fmt_atom(fact.pred, &fact.args).to_lowercase();
+        if fact.negated { format!("not-{s}") } else { s }
+    };
+    let sorted = |ids: &[planner::FactId]| {
+        let mut v: Vec<String> = ids.iter().map(|&f| fact(f)).collect();
+        v.sort();
+        v.join(" ")
+    };
+    let mut out: Vec<String> = task
+        .ops
+        .iter()
+        .map(|op| {
+            let res: Vec<String> = op
+                .resources
+                .iter()
+                .map(|&o| program.problem.object(o).name.to_lowercase())
+                .collect();
+            format!(
+                "op {} pre [{}] add [{}] del [{}] uses [{}]",
+                program.fmt_action(op.action, &op.args).to_lowercase(),
+                sorted(&op.pre),
+                sorted(&op.add),
+                sorted(&op.del),
+                res.join(" ")
+            )
+        })
+        .collect();
+    out.extend(
+        task.facts
+            .iter()
+            .enumerate()
+            .map(|(i, _)| format!("fact {}", fact(planner::FactId(i as u32)))),
+    );
+    out.push(format!("init [{}]", sorted(&task.init)));
+    out.push(format!("goal [{}]", sorted(&task.goal)));
+    out.sort();
+    out
+}
+
+#[test]
+fn every_example_exported_grounds_to_the_same_task() {
+    let files = examples();
+    assert!(files.len() >= 8);
+    let mut n_ops = 0;
+    for path in files {
+        let direct = compile_asm(&path);
+        let (domain, problem) = lang::pddl::write(&direct);
+        let back = read_pddl(&domain, &problem);
+        let (a, b) = (task_strings(&direct), task_strings(&back));
+        n_ops += a.iter().filter(|s| s.starts_with("op ")).count();
+        assert_eq!(
+            a,
+            b,
+            "{}: .asm and exported PDDL ground differently",
+            path.display()
+        );
+        // PDDL → model → PDDL is a fixed point.
+        assert_eq!(
+            lang::pddl::write(&back),
+            (domain, problem),
+            "{}",
+            path.display()
+        );
+    }
+    assert!(n_ops > 20, "the examples ground to {n_ops} operators");
+}
+
+#[test]
+fn export_writes_both_files_and_refuses_to_overwrite() {
+    let dir = temp_dir("export");
+    let dir_s = dir.to_str().expect("utf-8 temp path");
+    let out = asmplan(&["export", "examples/butt.asm", "--pddl", dir_s]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert!(stdout(&out).contains("domain.pddl"), "{}", stdout(&out));
+    let domain = fs::read_to_string(dir.join("domain.pddl")).expect("domain written");
+    let problem = fs::read_to_string(dir.join("problem.pddl")).expect("problem written");
+    assert!(domain.contains("(:action pickandplace"), "{domain}");
+    assert!(domain.contains("; asmplan: uses ?r"), "{domain}");
+    assert!(
+        problem.contains("(:goal (and (butt left right)))"),
+        "{problem}"
+    );
+
+    fs::write(dir.join("problem.pddl"), "keep me").expect("overwrite for the test");
+    let again = asmplan(&["export", "examples/butt.asm", "--pddl", dir_s]);
+    assert_eq!(code(&again), 2, "refuses: {}", stderr(&again));
+    assert!(
+        stderr(&again).contains("refusing to overwrite"),
+        "{}",
+        stderr(&again)
+    );
+    assert_eq!(
+        fs::read_to_string(dir.join("problem.pddl")).expect("kept"),
+        "keep me"
+    );
+    assert_eq!(
+        fs::read_to_string(dir.join("domain.pddl")).expect("kept"),
+        domain,
+        "nothing written on refusal"
+    );
+
+    let forced = asmplan(&["export", "examples/butt.asm", "--pddl", dir_s, "--force"]);
+    assert_eq!(code(&forced), 0, "{}", stderr(&forced));
+    assert_eq!(
+        fs::read_to_string(dir.join("problem.pddl")).expect("rewritten"),
+        problem
+    );
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn exported_files_check_clean() {
+    let dir = temp_dir("check");
+    let dir_s = dir.to_str().expect("utf-8 temp path");
+    let out = asmplan(&["export", "examples/frame.asm", "--pddl", dir_s]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let d = dir.join("domain.pddl");
+    let p = dir.join("problem.pddl");
+    let check = asmplan(&[
+        "check",
+        d.to_str().expect("utf-8"),
+        p.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code(&check), 0, "{}", stderr(&check));
+    assert_eq!(stderr(&check).trim(), "", "no diagnostics");
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_adl_file_says_what_is_unsupported_and_where() {
+    let dir = temp_dir("adl");
+    fs::create_dir_all(&dir).expect("temp dir");
+    let d = dir.join("domain.pddl");
+    let p = dir.join("problem.pddl");
+    fs::write(
+        &d,
+        "(define (domain d)\n  (:requirements :adl)\n  (:predicates (p ?x) (q ?x))\n  (:action a :parameters (?x)\n    :precondition (forall (?y) (p ?y))\n    :effect (q ?x)))\n",
+    )
+    .expect("write");
+    fs::write(
+        &p,
+        "(define (problem t) (:domain d) (:objects o) (:init (p o)) (:goal (q o)))\n",
+    )
+    .expect("write");
+    let out = asmplan(&[
+        "check",
+        d.to_str().expect("utf-8"),
+        p.to_str().expect("utf-8"),
+    ]);
+    let err = stderr(&out);
+    assert_eq!(code(&out), 1, "{err}");
+    assert!(
+        err.contains("W0401") && err.contains("`:adl` is not supported"),
+        "{err}"
+    );
+    assert!(
+        err.contains("E0405") && err.contains("`forall` (a universal quantifier) is not supported"),
+        "{err}"
+    );
+    assert!(err.contains("domain.pddl:5:"), "points at line 5: {err}");
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn corpus_problems_check_clean_through_the_cli() {
+    let corpus = root().join("tests/pddl");
+    for (d, p) in [
+        ("gripper/domain.pddl", "gripper/prob01.pddl"),
+        ("logistics/domain.pddl", "logistics/problogistics-4-0.pddl"),
+    ] {
+        let d = corpus.join(d);
+        let p = corpus.join(p);
+        let out = asmplan(&[
+            "check",
+            d.to_str().expect("utf-8"),
+            p.to_str().expect("utf-8"),
+        ]);
+        assert_eq!(code(&out), 0, "{}", stderr(&out));
+    }
+}
