@@ -1,3 +1,34 @@
 //! The physics sandbox: a rapier3d welding cell with an articulated arm that implements
 //! `stdlib::Robot`, runs lowered programs and judges the joints physically.
 //! It never names `lang` or `planner`: the `stdlib::SceneSpec` is all it sees of a problem.
+
+pub mod cell;
+pub mod config;
+pub mod demo;
+pub mod error;
+mod finish;
+pub mod judge;
+pub mod kinematics;
+pub mod layout;
+pub mod motion;
+mod ops;
+pub mod physics;
+pub mod report;
+mod robot;
+
+pub use cell::Cell;
+pub use config::{Fault, SimConfig};
+pub use demo::{Call, run_calls};
+pub use error::SetupError;
+pub use report::{Report, Verdict};
+
+/// Build the cell of `spec`, make `calls` in order, judge and report.
+pub fn run_calls_in(
+    spec: &stdlib::SceneSpec,
+    calls: &[Call],
+    config: SimConfig,
+) -> Result<Report, SetupError> {
+    let mut cell = Cell::new(spec, config)?;
+    let _ = run_calls(&mut cell, calls);
+    Ok(cell.finish())
+}

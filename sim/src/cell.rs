@@ -1,0 +1,472 @@
+//! The welding cell as rapier bodies: table, trays, clamp fixtures (fixed cradle pads and
+//! kinematic jaws), dynamic capsule tubes, and each arm's kinematic links and fingers.
+//! Building and posing bodies lives here; motions are in `motion`, robot commands in `ops`.
+
+use crate::config::SimConfig;
+use crate::error::SetupError;
+use crate::kinematics::{self, ArmDims, Joints, LinkFrames};
+use crate::layout::{
+    FastenerGeom, JAW_OPEN_GAP, JAW_THICK, Layout, PAD_HALF, PAD_OFFSET, PAD_TOP, PlanPose,
+    RobotGeom, Start, TRAY_TOP, TubeGeom,
+};
+use crate::physics::{
+    G_ARM, G_FINGER, G_JAW, G_STATIC, G_TUBE, Part, Phys, from_pose, groups, to_pose,
+};
+use crate::report::{Event, Failure, StepRecord, TraceFrame, WeldRecord};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use rapier3d::prelude::*;
+use stdlib::SceneSpec;
+
+/// Finger tips reach this far below the tool centre point (the tube's axis when grasping), mm.
+pub const FINGER_TIP: f64 = 7.0;
+pub const FINGER_LEN: f64 = 70.0;
+pub const FINGER_THICK: f64 = 8.0;
+pub const FINGER_WIDTH: f64 = 20.0;
+/// How much wider than the tube each finger stands when open, mm.
+pub const FINGER_OPEN_GAP: f64 = 15.0;
+/// Tube density, kg/mm³ (a thin-walled steel tube's mass spread over the solid capsule).
+const TUBE_DENSITY: f32 = 2.5e-6;
+
+/// A held tube: the fixed joint formed on a closed, contacting grasp.
+#[derive(Clone, Debug)]
+pub struct Grasp {
+    pub tube: usize,
+    pub joint: Option<ImpulseJointHandle>,
+    /// The held body's pose in the tool frame when the grasp formed.
+    pub rel: Isometry3<f64>,
+}
+
+pub struct ArmRig {
+    pub geom: RobotGeom,
+    pub dims: ArmDims,
+    pub joints: Joints,
+    /// Tool yaw being held (the tool's x axis on the table plan), radians.
+    pub yaw: f64,
+    pub links: [RigidBodyHandle; 5],
+    pub fingers: [RigidBodyHandle; 2],
+    /// Inner face of each finger from the tool's centre plane, mm.
+    pub finger_gap: f64,
+    pub grasp: Option<Grasp>,
+    /// The tube the fingers may touch in the current command.
+    pub target_tube: Option<usize>,
+}
+
+pub struct Clamp {
+    pub geom: FastenerGeom,
+    pub jaws: [RigidBodyHandle; 4],
+    /// Inner face of each jaw from the clamp's axis, mm.
+    pub gap: f64,
+    pub closed: bool,
+    /// Largest tube radius in the cell: the pads and open jaws are sized for it.
+    pub size: f64,
+}
+
+pub struct TubeBody {
+    pub geom: TubeGeom,
+    pub collider: Option<ColliderHandle>,
+}
+
+/// The whole cell and the run's record so far.
+pub struct Cell {
+    pub spec: SceneSpec,
+    pub layout: Layout,
+    pub config: SimConfig,
+    pub phys: Phys,
+    pub arms: Vec<ArmRig>,
+    pub clamps: Vec<Clamp>,
+    pub tubes: Vec<TubeBody>,
+    pub time: f64,
+    pub steps: u64,
+    pub step: Option<usize>,
+    pub command: String,
+    pub events: Vec<Event>,
+    pub records: Vec<StepRecord>,
+    pub trace: Vec<TraceFrame>,
+    pub welds: Vec<WeldRecord>,
+    pub failure: Option<Failure>,
+    pub(crate) slip_armed: Vec<usize>,
+}
+
+fn iso_xy(x: f64, y: f64, z: f64, yaw: f64) -> Isometry3<f64> {
+    Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw),
+    )
+}
+
+pub fn plan_iso(p: &PlanPose) -> Isometry3<f64> {
+    iso_xy(p.centre[0], p.centre[1], p.centre[2], p.yaw)
+}
+
+fn cuboid(hx: f64, hy: f64, hz: f64) -> ColliderBuilder {
+    ColliderBuilder::cuboid(hx as f32, hy as f32, hz as f32)
+}
+
+impl Cell {
+    /// Build the cell of a scene; every missing attribute is named in the error.
+    pub fn new(spec: &SceneSpec, config: SimConfig) -> Result<Cell, SetupError> {
+        let layout = Layout::from_scene(spec, &config)?;
+        if layout.robots.is_empty() {
+            return Err(SetupError::one("the scene has no robot to run the program"));
+        }
+        let mut cell = Cell {
+            spec: spec.clone(),
+            phys: Phys::new(config.dt),
+            layout,
+            config,
+            arms: Vec::new(),
+            clamps: Vec::new(),
+            tubes: Vec::new(),
+            time: 0.0,
+            steps: 0,
+            step: None,
+            command: String::new(),
+            events: Vec::new(),
+            records: Vec::new(),
+            trace: Vec::new(),
+            welds: Vec::new(),
+            failure: None,
+            slip_armed: Vec::new(),
+        };
+        cell.build_static();
+        cell.build_clamps();
+        cell.build_tubes();
+        cell.build_arms();
+        cell.slip_armed = (0..cell.tubes.len())
+            .filter(|&i| cell.config.slips(&cell.tubes[i].geom.name))
+            .collect();
+        cell.pose_kinematics(true);
+        Ok(cell)
+    }
+
+    fn build_static(&mut self) {
+        let (lo, hi) = self.layout.table_extent();
+        let w = &mut self.phys.world;
+        let table = w.insert_body(RigidBodyBuilder::fixed());
+        let (cx, cy) = ((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
+        let (hx, hy) = ((hi[0] - lo[0]) / 2.0, (hi[1] - lo[1]) / 2.0);
+        let top = cuboid(hx, hy, 20.0)
+            .translation(Vector::new(cx as f32, cy as f32, -20.0))
+            .friction(0.6)
+            .collision_groups(groups(G_STATIC))
+            .user_data(Part::Table.encode())
+            .build();
+        w.insert_collider(top, Some(table));
+        for (i, c) in self.layout.containers.iter().enumerate() {
+            let n = c.slots.len().max(1) as f64;
+            let longest = c
+                .slots
+                .iter()
+                .filter_map(|h| self.layout.tube(*h))
+                .map(|t| t.length)
+                .fold(200.0, f64::max);
+            let plate = cuboid(
+                n * c.pitch / 2.0 + 10.0,
+                longest / 2.0 + 20.0,
+                TRAY_TOP / 2.0,
+            )
+            .translation(Vector::new(
+                c.at[0] as f32,
+                c.at[1] as f32,
+                (TRAY_TOP / 2.0) as f32,
+            ))
+            .friction(0.7)
+            .collision_groups(groups(G_STATIC))
+            .user_data(Part::Tray(i as u32).encode())
+            .build();
+            w.insert_collider(plate, Some(table));
+        }
+    }
+
+    fn build_clamps(&mut self) {
+        let size = self
+            .layout
+            .tubes
+            .iter()
+            .map(|t| t.radius)
+            .fold(0.0, f64::max);
+        for (i, f) in self.layout.fasteners.clone().into_iter().enumerate() {
+            let w = &mut self.phys.world;
+            let frame = iso_xy(
+                f.actual_at[0],
+                f.actual_at[1],
+                0.0,
+                f.angle_deg.to_radians(),
+            );
+            let pads = w.insert_body(RigidBodyBuilder::fixed().pose(to_pose(&frame)));
+            let pad_half_w = size + JAW_OPEN_GAP + JAW_THICK + 4.0;
+            for s in [-1.0, 1.0] {
+                let pad = cuboid(PAD_HALF, pad_half_w, PAD_TOP / 2.0)
+                    .translation(Vector::new(
+                        (s * PAD_OFFSET) as f32,
+                        0.0,
+                        (PAD_TOP / 2.0) as f32,
+                    ))
+                    .friction(0.7)
+                    .collision_groups(groups(G_STATIC))
+                    .user_data(Part::Pad(i as u32).encode())
+                    .build();
+                w.insert_collider(pad, Some(pads));
+            }
+            let jaw_h = 1.3 * size;
+            let mut jaws = Vec::new();
+            for _ in 0..4 {
+                let body = w.insert_body(RigidBodyBuilder::kinematic_position_based());
+                let c = cuboid(PAD_HALF, JAW_THICK / 2.0, jaw_h / 2.0)
+                    .friction(0.7)
+                    .collision_groups(groups(G_JAW))
+                    .active_collision_types(ActiveCollisionTypes::all())
+                    .user_data(Part::Jaw(i as u32).encode())
+                    .build();
+                w.insert_collider(c, Some(body));
+                jaws.push(body);
+            }
+            self.clamps.push(Clamp {
+                geom: f,
+                jaws: [jaws[0], jaws[1], jaws[2], jaws[3]],
+                gap: size + JAW_OPEN_GAP,
+                closed: false,
+                size,
+            });
+        }
+    }
+
+    /// Where jaw `k` (0..4) of a clamp stands for the clamp's current gap.
+    pub fn jaw_pose(clamp: &Clamp, k: usize) -> Isometry3<f64> {
+        let f = &clamp.geom;
+        let frame = iso_xy(
+            f.actual_at[0],
+            f.actual_at[1],
+            0.0,
+            f.angle_deg.to_radians(),
+        );
+        let axial = if k < 2 { -PAD_OFFSET } else { PAD_OFFSET };
+        let side = if k % 2 == 0 { -1.0 } else { 1.0 };
+        let jaw_h = 1.3 * clamp.size;
+        frame
+            * Translation3::new(
+                axial,
+                side * (clamp.gap + JAW_THICK / 2.0),
+                PAD_TOP + 0.5 + jaw_h / 2.0,
+            )
+    }
+
+    /// The pose a tube would have lying in its start place (as built, not as believed).
+    fn start_pose(&self, t: &TubeGeom) -> Isometry3<f64> {
+        match t.start {
+            Start::Container { container, slot } => {
+                let pose = self
+                    .layout
+                    .container(container)
+                    .map(|c| self.layout.slot_pose(c, slot, t.radius));
+                plan_iso(&pose.unwrap_or(PlanPose {
+                    centre: [0.0, 0.0, t.radius],
+                    yaw: 0.0,
+                }))
+            }
+            Start::Fastener(f) => {
+                let seat = self.layout.fastener(f).map(|f| {
+                    let mut g = f.clone();
+                    g.at = g.actual_at;
+                    Layout::seat_pose(&g, t.radius)
+                });
+                plan_iso(&seat.unwrap_or(PlanPose {
+                    centre: [0.0, 0.0, t.radius],
+                    yaw: 0.0,
+                }))
+            }
+        }
+    }
+
+    fn build_tubes(&mut self) {
+        for (i, t) in self.layout.tubes.clone().into_iter().enumerate() {
+            let mut collider = None;
+            if t.present {
+                let pose = self.start_pose(&t);
+                let w = &mut self.phys.world;
+                let body = w.insert_body(
+                    RigidBodyBuilder::dynamic()
+                        .pose(to_pose(&pose))
+                        .linear_damping(0.2)
+                        .angular_damping(1.0),
+                );
+                let c =
+                    ColliderBuilder::capsule_x((t.length / 2.0 - t.radius) as f32, t.radius as f32)
+                        .density(TUBE_DENSITY)
+                        .friction(0.7)
+                        .collision_groups(groups(G_TUBE))
+                        .user_data(Part::Tube(i as u32).encode())
+                        .build();
+                collider = Some(w.insert_collider(c, Some(body)));
+            }
+            self.tubes.push(TubeBody { geom: t, collider });
+        }
+    }
+
+    fn build_arms(&mut self) {
+        let size = self
+            .layout
+            .tubes
+            .iter()
+            .map(|t| t.radius)
+            .fold(12.5, f64::max);
+        let centre = {
+            let (lo, hi) = self.layout.table_extent();
+            [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0]
+        };
+        for (ri, r) in self.layout.robots.clone().into_iter().enumerate() {
+            let dims = ArmDims::for_reach(r.base, r.reach);
+            let joints = kinematics::home(&dims, centre);
+            let w = &mut self.phys.world;
+            let ri32 = ri as u32;
+            let arm_collider = |b: ColliderBuilder, link: u32| {
+                b.collision_groups(groups(G_ARM))
+                    .active_collision_types(ActiveCollisionTypes::all())
+                    .user_data(Part::Link(ri32, link).encode())
+                    .build()
+            };
+            let mut links = Vec::new();
+            for link in 0..5u32 {
+                let body = w.insert_body(RigidBodyBuilder::kinematic_position_based());
+                let shape = match link {
+                    0 => ColliderBuilder::ball(60.0).translation(Vector::new(
+                        0.0,
+                        0.0,
+                        dims.shoulder_height as f32,
+                    )),
+                    1 => ColliderBuilder::capsule_x((dims.upper / 2.0 - 40.0) as f32, 35.0)
+                        .translation(Vector::new((dims.upper / 2.0) as f32, 0.0, 0.0)),
+                    2 => ColliderBuilder::capsule_x((dims.fore / 2.0 - 40.0) as f32, 28.0)
+                        .translation(Vector::new((dims.fore / 2.0) as f32, 0.0, 0.0)),
+                    3 => ColliderBuilder::ball(32.0),
+                    _ => {
+                        // The tool: a stem from the wrist down to a palm above the fingers.
+                        let palm_z = FINGER_TIP - FINGER_LEN - 10.0;
+                        let stem_top = -dims.tool + 40.0;
+                        let stem_bottom = palm_z - 10.0;
+                        let half = ((stem_bottom - stem_top) / 2.0).max(1.0);
+                        w.insert_collider(
+                            arm_collider(
+                                cuboid(
+                                    FINGER_WIDTH,
+                                    size + FINGER_OPEN_GAP + FINGER_THICK + 2.0,
+                                    10.0,
+                                )
+                                .translation(Vector::new(
+                                    0.0,
+                                    0.0,
+                                    palm_z as f32,
+                                )),
+                                link,
+                            ),
+                            Some(body),
+                        );
+                        ColliderBuilder::capsule_z(half as f32, 20.0).translation(Vector::new(
+                            0.0,
+                            0.0,
+                            ((stem_top + stem_bottom) / 2.0) as f32,
+                        ))
+                    }
+                };
+                w.insert_collider(arm_collider(shape, link), Some(body));
+                links.push(body);
+            }
+            let mut fingers = Vec::new();
+            for k in 0..2u32 {
+                let body = w.insert_body(RigidBodyBuilder::kinematic_position_based());
+                let c = cuboid(FINGER_WIDTH / 2.0, FINGER_THICK / 2.0, FINGER_LEN / 2.0)
+                    .translation(Vector::new(
+                        0.0,
+                        0.0,
+                        (FINGER_TIP - FINGER_LEN / 2.0) as f32,
+                    ))
+                    .friction(1.0)
+                    .collision_groups(groups(G_FINGER))
+                    .active_collision_types(ActiveCollisionTypes::all())
+                    .user_data(Part::Finger(ri32, k).encode())
+                    .build();
+                w.insert_collider(c, Some(body));
+                fingers.push(body);
+            }
+            let yaw = {
+                let f = kinematics::forward(&dims, &joints);
+                let x = f.tool.rotation * Vector3::x();
+                x.y.atan2(x.x)
+            };
+            self.arms.push(ArmRig {
+                geom: r,
+                dims,
+                joints,
+                yaw,
+                links: [links[0], links[1], links[2], links[3], links[4]],
+                fingers: [fingers[0], fingers[1]],
+                finger_gap: size + FINGER_OPEN_GAP,
+                grasp: None,
+                target_tube: None,
+            });
+        }
+    }
+
+    /// Put every kinematic body where the arms' joints and the clamps' gaps say; `teleport`
+    /// only at build time, afterwards as next kinematic positions (so contacts see the motion).
+    pub fn pose_kinematics(&mut self, teleport: bool) {
+        let mut targets: Vec<(RigidBodyHandle, Isometry3<f64>)> = Vec::new();
+        for arm in &self.arms {
+            let f: LinkFrames = kinematics::forward(&arm.dims, &arm.joints);
+            let frames = [f.turret, f.upper, f.fore, f.wrist, f.tool];
+            for (b, p) in arm.links.iter().zip(frames) {
+                targets.push((*b, p));
+            }
+            for (k, b) in arm.fingers.iter().enumerate() {
+                let side = if k == 0 { -1.0 } else { 1.0 };
+                let off = Translation3::new(0.0, side * (arm.finger_gap + FINGER_THICK / 2.0), 0.0);
+                targets.push((*b, f.tool * off));
+            }
+        }
+        for c in &self.clamps {
+            for (k, b) in c.jaws.iter().enumerate() {
+                targets.push((*b, Cell::jaw_pose(c, k)));
+            }
+        }
+        for (b, p) in targets {
+            if let Some(body) = self.phys.world.bodies.get_mut(b) {
+                if teleport {
+                    body.set_position(to_pose(&p), true);
+                } else {
+                    body.set_next_kinematic_position(to_pose(&p));
+                }
+            }
+        }
+    }
+
+    /// A tube's collider pose in the world (its axis is the local x).
+    pub fn tube_pose(&self, i: usize) -> Option<Isometry3<f64>> {
+        let c = self.tubes.get(i)?.collider?;
+        self.phys
+            .world
+            .colliders
+            .get(c)
+            .map(|c| from_pose(c.position()))
+    }
+
+    /// The rigid body a tube's collider belongs to now (welded tubes share one).
+    pub fn tube_body(&self, i: usize) -> Option<RigidBodyHandle> {
+        let c = self.tubes.get(i)?.collider?;
+        self.phys.world.colliders.get(c).and_then(|c| c.parent())
+    }
+
+    pub fn tool_pose(&self, arm: usize) -> Isometry3<f64> {
+        let a = &self.arms[arm];
+        kinematics::forward(&a.dims, &a.joints).tool
+    }
+
+    pub fn tube_index(&self, h: stdlib::Handle) -> Option<usize> {
+        self.tubes.iter().position(|t| t.geom.handle == h)
+    }
+    pub fn arm_index(&self, h: stdlib::Handle) -> Option<usize> {
+        self.arms.iter().position(|a| a.geom.handle == h)
+    }
+    pub fn clamp_index(&self, h: stdlib::Handle) -> Option<usize> {
+        self.clamps.iter().position(|c| c.geom.handle == h)
+    }
+}

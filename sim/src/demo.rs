@@ -1,0 +1,320 @@
+//! Hand-built `SceneSpec`s with the geometry of `examples/*.asm` (corner, tee, butt, frame,
+//! two_arms), and their plans as robot calls in plan order: for tests, benchmarks and trying
+//! the sandbox without the front end. They mirror the example files; they do not read them.
+
+use stdlib::{Handle, Kind, Robot, RobotResult, SceneFact, SceneObject, SceneSpec};
+
+/// A scene under construction.
+#[derive(Default)]
+pub struct SceneBuilder {
+    spec: SceneSpec,
+}
+
+impl SceneBuilder {
+    fn add(
+        &mut self,
+        name: &str,
+        type_name: &str,
+        kind: Kind,
+        attrs: Vec<(&str, Vec<f64>)>,
+    ) -> Handle {
+        self.spec.objects.push(SceneObject {
+            name: name.into(),
+            type_name: type_name.into(),
+            kind,
+            attrs: attrs.into_iter().map(|(n, v)| (n.to_string(), v)).collect(),
+        });
+        Handle(self.spec.objects.len() as u32 - 1)
+    }
+    pub fn robot(&mut self, name: &str, base: [f64; 2], reach: f64) -> Handle {
+        self.add(
+            name,
+            "robot",
+            Kind::Robot,
+            vec![("base", base.to_vec()), ("reach", vec![reach])],
+        )
+    }
+    pub fn container(&mut self, name: &str, at: [f64; 2]) -> Handle {
+        self.add(
+            name,
+            "container",
+            Kind::Container,
+            vec![("at", at.to_vec())],
+        )
+    }
+    pub fn fastener(&mut self, name: &str, at: [f64; 2], angle: f64) -> Handle {
+        self.add(
+            name,
+            "fastener",
+            Kind::Fastener,
+            vec![("at", at.to_vec()), ("angle", vec![angle])],
+        )
+    }
+    pub fn tube(&mut self, name: &str, length: f64, diameter: f64) -> Handle {
+        self.add(
+            name,
+            "tube",
+            Kind::Tube,
+            vec![("length", vec![length]), ("diameter", vec![diameter])],
+        )
+    }
+    pub fn init(&mut self, pred: &str, args: &[Handle]) {
+        self.spec.init.push(SceneFact {
+            pred: pred.into(),
+            args: args.to_vec(),
+        });
+    }
+    pub fn goal(&mut self, pred: &str, args: &[Handle]) {
+        self.spec.goals.push(SceneFact {
+            pred: pred.into(),
+            args: args.to_vec(),
+        });
+    }
+    pub fn build(self) -> SceneSpec {
+        self.spec
+    }
+}
+
+/// One generic-level call, as a lowered program would make it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Call {
+    BeginStep(usize),
+    EndStep(usize),
+    Open(Handle, Handle),
+    Close(Handle, Handle),
+    PickAndPlace(Handle, Handle, Handle, Handle),
+    Weld(Handle, Handle, Handle),
+    OffsetX(Handle, f64),
+    OffsetY(Handle, f64),
+}
+
+/// Make the calls in order, stopping at the first failure.
+pub fn run_calls(robot: &mut dyn Robot, calls: &[Call]) -> RobotResult {
+    for c in calls {
+        match *c {
+            Call::BeginStep(s) => robot.begin_step(s)?,
+            Call::EndStep(s) => robot.end_step(s)?,
+            Call::Open(r, f) => robot.open(r, f)?,
+            Call::Close(r, f) => robot.close(r, f)?,
+            Call::PickAndPlace(r, c, f, t) => robot.pick_and_place(r, c, f, t)?,
+            Call::Weld(r, a, b) => robot.weld(r, a, b)?,
+            Call::OffsetX(o, mm) => robot.offset_x(o, mm)?,
+            Call::OffsetY(o, mm) => robot.offset_y(o, mm)?,
+        }
+    }
+    Ok(())
+}
+
+/// An example scene and a valid plan for it, one action per step in the given order.
+pub struct Example {
+    pub spec: SceneSpec,
+    pub calls: Vec<Call>,
+}
+
+struct Plan {
+    calls: Vec<Call>,
+    step: usize,
+}
+
+impl Plan {
+    fn new() -> Plan {
+        Plan {
+            calls: Vec::new(),
+            step: 0,
+        }
+    }
+    /// One plan step holding the given actions (each a list of calls).
+    fn step(&mut self, actions: Vec<Vec<Call>>) {
+        self.calls.push(Call::BeginStep(self.step));
+        for a in actions {
+            self.calls.extend(a);
+        }
+        self.calls.push(Call::EndStep(self.step));
+        self.step += 1;
+    }
+}
+
+fn pick(r: Handle, c: Handle, f: Handle, t: Handle) -> Vec<Call> {
+    vec![
+        Call::Open(r, f),
+        Call::PickAndPlace(r, c, f, t),
+        Call::Close(r, f),
+    ]
+}
+
+fn standard(arm: [f64; 2], reach: f64) -> (SceneBuilder, Handle, Handle) {
+    let mut b = SceneBuilder::default();
+    let r = b.robot("arm", arm, reach);
+    let tray = b.container("tray", [-400.0, 250.0]);
+    (b, r, tray)
+}
+
+/// A two-tube example: fixtures, tubes, the static fact and the goal.
+fn pair(
+    fixtures: [(&str, [f64; 2], f64); 2],
+    tubes: [(&str, f64); 2],
+    fixture_fact: &str,
+    goal: &str,
+) -> Example {
+    let (mut b, r, tray) = standard([0.0, -450.0], 900.0);
+    let f1 = b.fastener(fixtures[0].0, fixtures[0].1, fixtures[0].2);
+    let f2 = b.fastener(fixtures[1].0, fixtures[1].1, fixtures[1].2);
+    let t1 = b.tube(tubes[0].0, tubes[0].1, 25.0);
+    let t2 = b.tube(tubes[1].0, tubes[1].1, 25.0);
+    b.init("in", &[t1, tray]);
+    b.init("in", &[t2, tray]);
+    b.init("empty", &[f1]);
+    b.init("empty", &[f2]);
+    for p in [tray, f1, f2] {
+        b.init("reach", &[r, p]);
+    }
+    b.init(fixture_fact, &[f1, f2]);
+    b.goal(goal, &[t1, t2]);
+    let mut plan = Plan::new();
+    plan.step(vec![pick(r, tray, f1, t1)]);
+    plan.step(vec![pick(r, tray, f2, t2)]);
+    plan.step(vec![vec![Call::Weld(r, t1, t2)]]);
+    Example {
+        spec: b.build(),
+        calls: plan.calls,
+    }
+}
+
+pub fn corner() -> Example {
+    pair(
+        [("f1", [0.0, 0.0], 0.0), ("f2", [162.5, 137.5], 90.0)],
+        [("tube1", 300.0), ("tube2", 300.0)],
+        "corner90_at",
+        "corner90",
+    )
+}
+
+pub fn tee() -> Example {
+    pair(
+        [("f_stem", [0.0, 162.5], 90.0), ("f_bar", [0.0, 0.0], 0.0)],
+        [("stem", 300.0), ("bar", 400.0)],
+        "tee_at",
+        "tee",
+    )
+}
+
+pub fn butt() -> Example {
+    pair(
+        [("f1", [-150.0, 0.0], 0.0), ("f2", [150.0, 0.0], 0.0)],
+        [("left", 300.0), ("right", 300.0)],
+        "butt_at",
+        "butt",
+    )
+}
+
+/// Four fixtures of a pinwheel frame centred at `c` and four tubes, for robot `r` and tray `tray`.
+fn frame_cell(
+    b: &mut SceneBuilder,
+    r: Handle,
+    tray: Handle,
+    c: [f64; 2],
+    names: [&str; 4],
+    tubes: [&str; 4],
+) -> ([Handle; 4], [Handle; 4]) {
+    let at = |dx: f64, dy: f64| [c[0] + dx, c[1] + dy];
+    let f = [
+        b.fastener(names[0], at(-12.5, -150.0), 0.0),
+        b.fastener(names[1], at(150.0, -12.5), 90.0),
+        b.fastener(names[2], at(12.5, 150.0), 0.0),
+        b.fastener(names[3], at(-150.0, 12.5), 90.0),
+    ];
+    let t = tubes.map(|n| b.tube(n, 300.0, 25.0));
+    for tube in t {
+        b.init("in", &[tube, tray]);
+    }
+    for fx in f {
+        b.init("empty", &[fx]);
+    }
+    b.init("reach", &[r, tray]);
+    for fx in f {
+        b.init("reach", &[r, fx]);
+    }
+    for i in 0..4 {
+        b.init("corner90_at", &[f[i], f[(i + 1) % 4]]);
+    }
+    for i in 0..4 {
+        b.goal("corner90", &[t[i], t[(i + 1) % 4]]);
+    }
+    (f, t)
+}
+
+pub fn frame() -> Example {
+    let (mut b, r, tray) = standard([0.0, -450.0], 900.0);
+    let (f, t) = frame_cell(
+        &mut b,
+        r,
+        tray,
+        [0.0, 0.0],
+        ["f_bottom", "f_right", "f_top", "f_left"],
+        ["bottom", "right", "top", "left"],
+    );
+    let mut plan = Plan::new();
+    for i in 0..4 {
+        plan.step(vec![pick(r, tray, f[i], t[i])]);
+    }
+    for i in 0..4 {
+        plan.step(vec![vec![Call::Weld(r, t[i], t[(i + 1) % 4])]]);
+    }
+    Example {
+        spec: b.build(),
+        calls: plan.calls,
+    }
+}
+
+pub fn two_arms() -> Example {
+    let mut b = SceneBuilder::default();
+    let west = b.robot("west", [-300.0, -450.0], 750.0);
+    let east = b.robot("east", [300.0, -450.0], 750.0);
+    let tray_w = b.container("tray_w", [-450.0, 250.0]);
+    let tray_e = b.container("tray_e", [450.0, 250.0]);
+    let (fw, tw) = frame_cell(
+        &mut b,
+        west,
+        tray_w,
+        [-250.0, 0.0],
+        ["wb", "wr", "wt", "wl"],
+        ["w1", "w2", "w3", "w4"],
+    );
+    let (fe, te) = frame_cell(
+        &mut b,
+        east,
+        tray_e,
+        [250.0, 0.0],
+        ["eb", "er", "et", "el"],
+        ["e1", "e2", "e3", "e4"],
+    );
+    let mut plan = Plan::new();
+    for i in 0..4 {
+        plan.step(vec![
+            pick(west, tray_w, fw[i], tw[i]),
+            pick(east, tray_e, fe[i], te[i]),
+        ]);
+    }
+    for i in 0..4 {
+        plan.step(vec![
+            vec![Call::Weld(west, tw[i], tw[(i + 1) % 4])],
+            vec![Call::Weld(east, te[i], te[(i + 1) % 4])],
+        ]);
+    }
+    Example {
+        spec: b.build(),
+        calls: plan.calls,
+    }
+}
+
+/// The examples by name.
+pub fn example(name: &str) -> Option<Example> {
+    match name {
+        "corner" => Some(corner()),
+        "tee" => Some(tee()),
+        "butt" => Some(butt()),
+        "frame" => Some(frame()),
+        "two_arms" => Some(two_arms()),
+        _ => None,
+    }
+}

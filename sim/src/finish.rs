@@ -1,0 +1,419 @@
+//! The end of a run: joints classified from the final poses and compared with the goals, pose
+//! errors against the fixtures, then the hold check (clamps open, settle, lift each welded
+//! assembly by one tube and see that all of it rises), and the `Report`.
+
+use crate::cell::{Cell, FINGER_OPEN_GAP};
+use crate::judge;
+use crate::layout::{JAW_OPEN_GAP, Layout, PlanPose};
+use crate::motion::{SLOW, Waypoint};
+use crate::report::{
+    Failure, FinalPose, GoalCheck, HoldCheck, JointFound, JointKind, Report, Sketch, Verdict,
+};
+use nalgebra::{Isometry3, Point3, Vector3};
+use std::collections::BTreeMap;
+
+const SETTLE_S: f64 = 1.0;
+const LIFT_MM: f64 = 30.0;
+
+fn yaw_tilt(p: &Isometry3<f64>) -> (f64, f64) {
+    let a = p.rotation * Vector3::x();
+    (
+        a.y.atan2(a.x).to_degrees(),
+        a.z.abs().min(1.0).asin().to_degrees(),
+    )
+}
+
+/// Angle between two tube axes, 0..90° (a tube is the same either way round).
+fn axis_angle(a: &Isometry3<f64>, b: &Isometry3<f64>) -> f64 {
+    let (x, y) = (a.rotation * Vector3::x(), b.rotation * Vector3::x());
+    x.dot(&y).abs().min(1.0).acos().to_degrees()
+}
+
+impl Cell {
+    fn welded(&self, a: &str, b: &str) -> bool {
+        self.welds
+            .iter()
+            .any(|w| (w.a == a && w.b == b) || (w.a == b && w.b == a))
+    }
+
+    fn joints_found(&self) -> Vec<JointFound> {
+        let segs = self.segments();
+        let mut out = Vec::new();
+        for i in 0..segs.len() {
+            for j in i + 1..segs.len() {
+                let (Some(a), Some(b)) = (&segs[i], &segs[j]) else {
+                    continue;
+                };
+                let (na, nb) = (&self.tubes[i].geom.name, &self.tubes[j].geom.name);
+                let (kind, stem, m) = judge::classify(a, b);
+                let welded = self.welded(na, nb);
+                if kind.is_none() && !welded {
+                    continue;
+                }
+                out.push(JointFound {
+                    a: na.clone(),
+                    b: nb.clone(),
+                    kind,
+                    stem: stem.map(|a_is_stem| if a_is_stem { na.clone() } else { nb.clone() }),
+                    angle_deg: m.angle_deg,
+                    distance_mm: m.distance,
+                    welded,
+                    point: ((m.point_a + m.point_b) / 2.0).into(),
+                });
+            }
+        }
+        out
+    }
+
+    fn goal_checks(&self, joints: &[JointFound]) -> Vec<GoalCheck> {
+        let mut out = Vec::new();
+        for g in &self.spec.goals {
+            let Some(expected) = JointKind::from_pred(&g.pred) else {
+                continue;
+            };
+            let [a, b] = g.args.as_slice() else {
+                continue;
+            };
+            let (na, nb) = (
+                self.spec.name(*a).to_string(),
+                self.spec.name(*b).to_string(),
+            );
+            let goal = format!("{}({na}, {nb})", g.pred);
+            let j = joints
+                .iter()
+                .find(|j| (j.a == na && j.b == nb) || (j.a == nb && j.b == na));
+            let found = j.and_then(|j| j.kind);
+            let welded = self.welded(&na, &nb);
+            let mut note = String::new();
+            let mut verified = welded && found == Some(expected);
+            if expected == JointKind::Tee
+                && found == Some(JointKind::Tee)
+                && let Some(stem) = j.and_then(|j| j.stem.clone())
+                && stem != na
+            {
+                verified = false;
+                note = format!("the stem is `{stem}`, not `{na}`");
+            }
+            if !welded {
+                note = "not welded".into();
+            } else if found != Some(expected) {
+                note = format!(
+                    "the tubes meet as {}",
+                    found.map_or("no joint type".to_string(), |k| k.name().to_string())
+                );
+            }
+            out.push(GoalCheck {
+                goal,
+                expected,
+                found,
+                welded,
+                verified,
+                note,
+            });
+        }
+        out
+    }
+
+    fn final_poses(&self) -> Vec<FinalPose> {
+        (0..self.tubes.len())
+            .filter_map(|i| {
+                let p = self.tube_pose(i)?;
+                let (yaw, tilt) = yaw_tilt(&p);
+                let r = self.tubes[i].geom.radius;
+                let c = p.translation.vector;
+                let seat = self.clamps.iter().find(|cl| {
+                    (c.x - cl.geom.actual_at[0]).hypot(c.y - cl.geom.actual_at[1]) < 10.0
+                });
+                let (fixture, err_mm, err_deg) = match seat {
+                    Some(cl) => {
+                        let mut g = cl.geom.clone();
+                        g.at = g.actual_at;
+                        let t = crate::cell::plan_iso(&Layout::seat_pose(&g, r));
+                        (
+                            Some(cl.geom.name.clone()),
+                            Some((c - t.translation.vector).norm()),
+                            Some(axis_angle(&p, &t)),
+                        )
+                    }
+                    None => (None, None, None),
+                };
+                Some(FinalPose {
+                    name: self.tubes[i].geom.name.clone(),
+                    centre: c.into(),
+                    yaw_deg: yaw,
+                    tilt_deg: tilt,
+                    fixture,
+                    error_mm: err_mm,
+                    error_deg: err_deg,
+                })
+            })
+            .collect()
+    }
+
+    fn open_all_clamps(&mut self) -> Result<(), String> {
+        let n = ((JAW_OPEN_GAP + 4.0) / 60.0 / self.config.dt).ceil() as u64;
+        let starts: Vec<f64> = self.clamps.iter().map(|c| c.gap).collect();
+        for i in 1..=n {
+            for (c, g0) in self.clamps.iter_mut().zip(&starts) {
+                let g1 = c.size + JAW_OPEN_GAP;
+                c.gap = g0 + (g1 - g0) * (i as f64 / n as f64);
+            }
+            self.tick()?;
+        }
+        for c in &mut self.clamps {
+            c.closed = false;
+        }
+        Ok(())
+    }
+
+    /// Lift each welded assembly by its first tube; every tube of it must rise with it.
+    fn lift_test(&mut self) -> Result<Vec<(String, f64)>, String> {
+        let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+        let welded: Vec<usize> = (0..self.tubes.len())
+            .filter(|&i| {
+                let n = &self.tubes[i].geom.name;
+                self.welds.iter().any(|w| &w.a == n || &w.b == n)
+            })
+            .collect();
+        for &i in &welded {
+            let Some(body) = self.tube_body(i) else {
+                continue;
+            };
+            let key = welded
+                .iter()
+                .copied()
+                .find(|&j| self.tube_body(j) == Some(body))
+                .unwrap_or(i);
+            groups.entry(key).or_default().push(i);
+        }
+        let mut lifted = Vec::new();
+        for (first, members) in groups {
+            let Some(p) = self.tube_pose(first) else {
+                continue;
+            };
+            let (yaw, _) = yaw_tilt(&p);
+            let c = p.translation.vector;
+            let here = PlanPose {
+                centre: [c.x, c.y, c.z],
+                yaw: yaw.to_radians(),
+            };
+            let name = self.tubes[first].geom.name.clone();
+            let place = format!("tube `{name}` for the lift test");
+            let Some(arm) = (0..self.arms.len()).find(|&a| {
+                self.check_reach(
+                    a,
+                    Waypoint {
+                        at: Point3::from(c),
+                        yaw: here.yaw,
+                    },
+                    &place,
+                )
+                .is_ok()
+            }) else {
+                continue;
+            };
+            let before: Vec<f64> = members
+                .iter()
+                .map(|&m| self.tube_pose(m).map_or(0.0, |p| p.translation.vector.z))
+                .collect();
+            self.lift_grasp(arm, first, &here, &place)?;
+            let up = Waypoint {
+                at: Point3::new(c.x, c.y, c.z + LIFT_MM),
+                yaw: here.yaw,
+            };
+            self.move_tool(arm, up, SLOW / 3.0, &place)?;
+            self.wait(0.3)?;
+            for (k, &m) in members.iter().enumerate() {
+                let z = self.tube_pose(m).map_or(0.0, |p| p.translation.vector.z);
+                let rose = z - before[k];
+                lifted.push((self.tubes[m].geom.name.clone(), rose));
+                if (rose - LIFT_MM).abs() > 2.0 {
+                    return Err(format!(
+                        "lifting `{name}` raised `{}` by {rose:.1} mm, not {LIFT_MM} mm: the assembly came apart",
+                        self.tubes[m].geom.name
+                    ));
+                }
+            }
+            self.move_tool(
+                arm,
+                Waypoint {
+                    at: Point3::from(c),
+                    yaw: here.yaw,
+                },
+                SLOW / 3.0,
+                &place,
+            )?;
+            self.lift_release(arm, first)?;
+        }
+        Ok(lifted)
+    }
+
+    fn lift_grasp(
+        &mut self,
+        arm: usize,
+        ti: usize,
+        here: &PlanPose,
+        place: &str,
+    ) -> Result<(), String> {
+        let r = self.tubes[ti].geom.radius;
+        self.arms[arm].target_tube = Some(ti);
+        self.move_fingers(arm, r + FINGER_OPEN_GAP)?;
+        let above = Waypoint {
+            at: Point3::new(here.centre[0], here.centre[1], crate::ops::TRAVEL_Z),
+            yaw: here.yaw,
+        };
+        self.move_tool(arm, above, crate::motion::FAST, place)?;
+        let at = Waypoint {
+            at: Point3::from(here.centre),
+            yaw: here.yaw,
+        };
+        self.move_tool(arm, at, SLOW, place)?;
+        self.move_fingers(arm, r + 0.05)?;
+        self.wait(0.03)?;
+        self.attach(arm, ti, place)
+    }
+
+    fn lift_release(&mut self, arm: usize, ti: usize) -> Result<(), String> {
+        if let Some(g) = self.arms[arm].grasp.take()
+            && let Some(j) = g.joint
+        {
+            self.phys.world.remove_impulse_joint(j);
+        }
+        let r = self.tubes[ti].geom.radius;
+        self.move_fingers(arm, r + FINGER_OPEN_GAP)?;
+        let p = self.tool_pose(arm).translation.vector;
+        let up = Waypoint {
+            at: Point3::new(p.x, p.y, crate::ops::TRAVEL_Z),
+            yaw: self.arms[arm].yaw,
+        };
+        self.move_tool(arm, up, SLOW, "its retreat")?;
+        self.arms[arm].target_tube = None;
+        Ok(())
+    }
+
+    fn hold_check(&mut self) -> Result<HoldCheck, (HoldCheck, String)> {
+        let before: Vec<Option<Isometry3<f64>>> =
+            (0..self.tubes.len()).map(|i| self.tube_pose(i)).collect();
+        let mut check = HoldCheck {
+            settle_s: SETTLE_S,
+            max_drift_mm: 0.0,
+            max_drift_deg: 0.0,
+            held: false,
+            lifted: Vec::new(),
+            note: String::new(),
+        };
+        if let Err(e) = self.open_all_clamps().and_then(|_| self.wait(SETTLE_S)) {
+            return Err((check, e));
+        }
+        for (i, b) in before.iter().enumerate() {
+            let (Some(b), Some(a)) = (b, self.tube_pose(i)) else {
+                continue;
+            };
+            check.max_drift_mm = check
+                .max_drift_mm
+                .max((a.translation.vector - b.translation.vector).norm());
+            check.max_drift_deg = check.max_drift_deg.max(axis_angle(&a, b));
+        }
+        if check.max_drift_mm > self.config.pose_tol_mm
+            || check.max_drift_deg > self.config.pose_tol_deg
+        {
+            let note = format!(
+                "with the clamps open the tubes moved {:.2} mm / {:.2}°",
+                check.max_drift_mm, check.max_drift_deg
+            );
+            return Err((check, note));
+        }
+        match self.lift_test() {
+            Ok(l) => check.lifted = l,
+            Err(e) => return Err((check, e)),
+        }
+        check.held = true;
+        Ok(check)
+    }
+
+    fn sketch(&self) -> Sketch {
+        Sketch {
+            table: self.layout.table_extent(),
+            robots: self
+                .arms
+                .iter()
+                .map(|a| (a.geom.name.clone(), a.geom.base, a.geom.reach))
+                .collect(),
+            containers: self
+                .layout
+                .containers
+                .iter()
+                .map(|c| (c.name.clone(), c.at))
+                .collect(),
+            fasteners: self
+                .clamps
+                .iter()
+                .map(|c| {
+                    (
+                        c.geom.name.clone(),
+                        c.geom.at,
+                        c.geom.actual_at,
+                        c.geom.angle_deg,
+                    )
+                })
+                .collect(),
+            tubes: self
+                .tubes
+                .iter()
+                .map(|t| (t.geom.name.clone(), t.geom.length, t.geom.radius))
+                .collect(),
+        }
+    }
+
+    /// Judge the cell after the program and produce the report.
+    pub fn finish(mut self) -> Report {
+        self.step = None;
+        self.command = "final check".into();
+        let joints = self.joints_found();
+        let goals = self.goal_checks(&joints);
+        let final_poses = self.final_poses();
+        let mut hold = None;
+        if self.failure.is_none() && !self.welds.is_empty() {
+            match self.hold_check() {
+                Ok(h) => hold = Some(h),
+                Err((mut h, reason)) => {
+                    h.note = reason.clone();
+                    hold = Some(h);
+                    self.failure = Some(Failure {
+                        step: None,
+                        command: "hold check".into(),
+                        time: self.time,
+                        reason,
+                    });
+                }
+            }
+        }
+        self.record_trace();
+        let verdict = if self.failure.is_some() {
+            Verdict::ExecutionFailed
+        } else if goals.iter().all(|g| g.verified) {
+            Verdict::AllVerified
+        } else {
+            Verdict::GoalsUnmet
+        };
+        let mut report = Report {
+            verdict,
+            failure: self.failure.clone(),
+            goals,
+            joints,
+            welds: self.welds.clone(),
+            hold,
+            final_poses,
+            steps: self.records.clone(),
+            events: self.events.clone(),
+            faults: self.config.faults.clone(),
+            sim_time_s: self.time,
+            physics_steps: self.steps,
+            dt: self.config.dt,
+            sketch: self.sketch(),
+            trace: std::mem::take(&mut self.trace),
+        };
+        report.round_for_output();
+        report
+    }
+}

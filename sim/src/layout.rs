@@ -1,0 +1,337 @@
+//! The cell's geometry read from a `SceneSpec`: robots, containers, fasteners and tubes with
+//! their attributes checked (missing ones are named), where each tube starts, and the fixed
+//! dimensions of the fixtures this sandbox builds. Pure data: no rapier here.
+//!
+//! Trays: a container has only `at`, so its tubes lie side by side in it, parallel to the
+//! table's y axis, `pitch` apart along x, centred on `at`, in the order of their `in(t, c)` facts.
+//! Fasteners: a tube clamped in fastener f lies centred at `f.at`, its axis along `f.angle`.
+
+use crate::config::SimConfig;
+use crate::error::SetupError;
+use stdlib::{Handle, Kind, SceneSpec};
+
+/// Height of the tray's bottom plate above the table top, mm.
+pub const TRAY_TOP: f64 = 10.0;
+/// Height of a clamp's cradle pads above the table top, mm.
+pub const PAD_TOP: f64 = 30.0;
+/// Distance of each of a clamp's two pads from its centre along its axis, mm.
+pub const PAD_OFFSET: f64 = 70.0;
+/// Half length of a pad (and its jaws) along the clamp axis, mm.
+pub const PAD_HALF: f64 = 15.0;
+/// Jaw thickness across the axis, mm.
+pub const JAW_THICK: f64 = 8.0;
+/// Extra clearance of each jaw from a tube's side when open, mm.
+pub const JAW_OPEN_GAP: f64 = 12.0;
+/// Free space between neighbouring tubes in a tray, mm.
+pub const TRAY_GAP: f64 = 45.0;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotGeom {
+    pub handle: Handle,
+    pub name: String,
+    pub base: [f64; 2],
+    pub reach: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContainerGeom {
+    pub handle: Handle,
+    pub name: String,
+    pub at: [f64; 2],
+    /// Tubes laid in this container at the start, in slot order.
+    pub slots: Vec<Handle>,
+    pub pitch: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct FastenerGeom {
+    pub handle: Handle,
+    pub name: String,
+    /// Where the program believes the clamp is (the scene's `at`).
+    pub at: [f64; 2],
+    /// Where the clamp physically stands (differs under a `moved:` fault).
+    pub actual_at: [f64; 2],
+    pub angle_deg: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct TubeGeom {
+    pub handle: Handle,
+    pub name: String,
+    pub length: f64,
+    pub radius: f64,
+    /// False under a `missing:` fault: the tube is not in the cell.
+    pub present: bool,
+    pub start: Start,
+}
+
+/// Where a tube lies before the program runs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    Container { container: Handle, slot: usize },
+    Fastener(Handle),
+}
+
+/// A planned tube pose: the centre of its axis and the axis direction on the table plan.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanPose {
+    pub centre: [f64; 3],
+    pub yaw: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Layout {
+    pub robots: Vec<RobotGeom>,
+    pub containers: Vec<ContainerGeom>,
+    pub fasteners: Vec<FastenerGeom>,
+    pub tubes: Vec<TubeGeom>,
+}
+
+fn need<'a>(
+    spec: &'a SceneSpec,
+    i: usize,
+    attr: &str,
+    len: usize,
+    what: &str,
+    problems: &mut Vec<String>,
+) -> Option<&'a [f64]> {
+    let o = &spec.objects[i];
+    match o.attr(attr) {
+        Some(v) if v.len() == len && v.iter().all(|x| x.is_finite()) => Some(v),
+        Some(v) => {
+            problems.push(format!(
+                "{} `{}`: attribute `{attr}` must be {what}, found {} number(s)",
+                o.type_name,
+                o.name,
+                v.len()
+            ));
+            None
+        }
+        None => {
+            problems.push(format!(
+                "{} `{}` needs `{attr}: {what}` to be simulated",
+                o.type_name, o.name
+            ));
+            None
+        }
+    }
+}
+
+impl Layout {
+    /// Read and check every attribute the cell needs; all problems are reported at once.
+    pub fn from_scene(spec: &SceneSpec, config: &SimConfig) -> Result<Layout, SetupError> {
+        let mut problems = Vec::new();
+        let mut layout = Layout {
+            robots: Vec::new(),
+            containers: Vec::new(),
+            fasteners: Vec::new(),
+            tubes: Vec::new(),
+        };
+        for (i, o) in spec.objects.iter().enumerate() {
+            let handle = Handle(i as u32);
+            match o.kind {
+                Kind::Robot => {
+                    let base = need(spec, i, "base", 2, "[x, y]", &mut problems);
+                    let reach = need(spec, i, "reach", 1, "mm", &mut problems);
+                    if let (Some(b), Some(r)) = (base, reach) {
+                        if r[0] <= 0.0 {
+                            problems.push(format!("robot `{}`: reach must be positive", o.name));
+                        }
+                        layout.robots.push(RobotGeom {
+                            handle,
+                            name: o.name.clone(),
+                            base: [b[0], b[1]],
+                            reach: r[0],
+                        });
+                    }
+                }
+                Kind::Container => {
+                    if let Some(at) = need(spec, i, "at", 2, "[x, y]", &mut problems) {
+                        layout.containers.push(ContainerGeom {
+                            handle,
+                            name: o.name.clone(),
+                            at: [at[0], at[1]],
+                            slots: Vec::new(),
+                            pitch: 0.0,
+                        });
+                    }
+                }
+                Kind::Fastener => {
+                    let at = need(spec, i, "at", 2, "[x, y]", &mut problems);
+                    let angle = need(spec, i, "angle", 1, "degrees", &mut problems);
+                    if let (Some(at), Some(angle)) = (at, angle) {
+                        let a = angle[0].to_radians();
+                        let shift = if config.moved(&o.name) {
+                            config.moved_offset
+                        } else {
+                            0.0
+                        };
+                        layout.fasteners.push(FastenerGeom {
+                            handle,
+                            name: o.name.clone(),
+                            at: [at[0], at[1]],
+                            actual_at: [at[0] - shift * a.sin(), at[1] + shift * a.cos()],
+                            angle_deg: angle[0],
+                        });
+                    }
+                }
+                Kind::Tube => {
+                    let length = need(spec, i, "length", 1, "mm", &mut problems);
+                    let diameter = need(spec, i, "diameter", 1, "mm", &mut problems);
+                    if let (Some(l), Some(d)) = (length, diameter) {
+                        let min = 2.0 * (PAD_OFFSET + PAD_HALF) + 10.0;
+                        if d[0] < 16.0 || d[0] > 80.0 {
+                            problems.push(format!(
+                                "tube `{}`: diameter {} mm is outside 16..80 mm, what the gripper and clamps take",
+                                o.name, d[0]
+                            ));
+                        }
+                        if l[0] < min {
+                            problems.push(format!(
+                                "tube `{}`: length {} mm is shorter than {min} mm, the span of a clamp's pads",
+                                o.name, l[0]
+                            ));
+                        }
+                        layout.tubes.push(TubeGeom {
+                            handle,
+                            name: o.name.clone(),
+                            length: l[0],
+                            radius: d[0] / 2.0,
+                            present: !config.missing(&o.name),
+                            start: Start::Fastener(handle),
+                        });
+                    }
+                }
+                Kind::Other => {}
+            }
+        }
+        layout.place_tubes(spec, &mut problems);
+        layout.check_faults(spec, config, &mut problems);
+        if problems.is_empty() {
+            Ok(layout)
+        } else {
+            Err(SetupError { problems })
+        }
+    }
+
+    fn place_tubes(&mut self, spec: &SceneSpec, problems: &mut Vec<String>) {
+        for ti in 0..self.tubes.len() {
+            let t = self.tubes[ti].handle;
+            let place = spec
+                .init
+                .iter()
+                .find(|f| f.pred == "in" && f.args.len() == 2 && f.args[0] == t)
+                .map(|f| f.args[1]);
+            let Some(place) = place else {
+                problems.push(format!(
+                    "tube `{}` is in no place: add `in({}, CONTAINER)` to init",
+                    spec.name(t),
+                    spec.name(t)
+                ));
+                continue;
+            };
+            if let Some(c) = self.containers.iter_mut().find(|c| c.handle == place) {
+                c.slots.push(t);
+                self.tubes[ti].start = Start::Container {
+                    container: place,
+                    slot: c.slots.len() - 1,
+                };
+            } else if self.fasteners.iter().any(|f| f.handle == place) {
+                self.tubes[ti].start = Start::Fastener(place);
+            } else {
+                problems.push(format!(
+                    "tube `{}` starts in `{}`, which is neither a container nor a fastener with geometry",
+                    spec.name(t),
+                    spec.name(place)
+                ));
+            }
+        }
+        for c in &mut self.containers {
+            let widest = c
+                .slots
+                .iter()
+                .filter_map(|h| self.tubes.iter().find(|t| t.handle == *h))
+                .map(|t| 2.0 * t.radius)
+                .fold(0.0, f64::max);
+            c.pitch = widest + TRAY_GAP;
+        }
+    }
+
+    fn check_faults(&self, spec: &SceneSpec, config: &SimConfig, problems: &mut Vec<String>) {
+        use crate::config::Fault;
+        for fault in &config.faults {
+            let name = fault.target();
+            let kind = spec
+                .handle(name)
+                .and_then(|h| spec.object(h))
+                .map(|o| o.kind);
+            let ok = match fault {
+                Fault::Slip(_) | Fault::Missing(_) => kind == Some(Kind::Tube),
+                Fault::Moved(_) => kind == Some(Kind::Fastener),
+            };
+            if !ok {
+                let want = match fault {
+                    Fault::Slip(_) | Fault::Missing(_) => "tube",
+                    Fault::Moved(_) => "fastener",
+                };
+                problems.push(format!(
+                    "fault `{fault}`: there is no {want} named `{name}`"
+                ));
+            }
+        }
+    }
+
+    pub fn robot(&self, h: Handle) -> Option<&RobotGeom> {
+        self.robots.iter().find(|r| r.handle == h)
+    }
+    pub fn container(&self, h: Handle) -> Option<&ContainerGeom> {
+        self.containers.iter().find(|c| c.handle == h)
+    }
+    pub fn fastener(&self, h: Handle) -> Option<&FastenerGeom> {
+        self.fasteners.iter().find(|f| f.handle == h)
+    }
+    pub fn tube(&self, h: Handle) -> Option<&TubeGeom> {
+        self.tubes.iter().find(|t| t.handle == h)
+    }
+
+    /// Where a tube lies in slot `slot` of container `c`.
+    pub fn slot_pose(&self, c: &ContainerGeom, slot: usize, radius: f64) -> PlanPose {
+        let n = c.slots.len().max(1) as f64;
+        let x = c.at[0] + (slot as f64 - (n - 1.0) / 2.0) * c.pitch;
+        PlanPose {
+            centre: [x, c.at[1], TRAY_TOP + radius],
+            yaw: std::f64::consts::FRAC_PI_2,
+        }
+    }
+
+    /// Where a tube of `radius` lies when clamped in fastener `f` as the program believes it.
+    pub fn seat_pose(f: &FastenerGeom, radius: f64) -> PlanPose {
+        PlanPose {
+            centre: [f.at[0], f.at[1], PAD_TOP + radius],
+            yaw: f.angle_deg.to_radians(),
+        }
+    }
+
+    /// Corners of the table plan that holds every place, with a margin, mm.
+    pub fn table_extent(&self) -> ([f64; 2], [f64; 2]) {
+        let mut lo = [f64::INFINITY; 2];
+        let mut hi = [f64::NEG_INFINITY; 2];
+        let mut add = |p: [f64; 2], r: f64| {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k] - r);
+                hi[k] = hi[k].max(p[k] + r);
+            }
+        };
+        let longest = self.tubes.iter().map(|t| t.length).fold(0.0, f64::max);
+        for c in &self.containers {
+            add(c.at, longest / 2.0 + c.pitch * c.slots.len() as f64 / 2.0);
+        }
+        for f in &self.fasteners {
+            add(f.actual_at, longest / 2.0 + 60.0);
+        }
+        if !lo[0].is_finite() {
+            return ([-500.0, -500.0], [500.0, 500.0]);
+        }
+        (lo, hi)
+    }
+}

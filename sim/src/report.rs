@@ -1,0 +1,328 @@
+//! What a run found: per-step commands and tube states, events, welds, joints classified from
+//! the final poses, goals verified or not, the hold check and the verdict; rendered as a human
+//! table, JSON and a per-step pose trace. Deterministic: simulated time only, no wall clock.
+
+use crate::config::Fault;
+use serde::Serialize;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Event {
+    /// Simulated time, seconds.
+    pub time: f64,
+    pub step: Option<usize>,
+    pub command: String,
+    pub what: String,
+}
+
+/// The first thing that went wrong; the run stops there.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Failure {
+    pub step: Option<usize>,
+    pub command: String,
+    pub time: f64,
+    pub reason: String,
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.step {
+            Some(s) => write!(f, "step {}: {}: {}", s + 1, self.command, self.reason),
+            None => write!(f, "{}: {}", self.command, self.reason),
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CommandRecord {
+    pub call: String,
+    pub start: f64,
+    pub end: f64,
+    /// `ok`, or why it failed.
+    pub outcome: String,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TubeState {
+    pub name: String,
+    /// `in TRAY`, `clamped in F`, `in F (open)`, `held by ARM`, `loose`, `missing`.
+    pub status: String,
+    pub centre: [f64; 3],
+    pub yaw_deg: f64,
+    /// Angle of the axis out of the table plane.
+    pub tilt_deg: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StepRecord {
+    /// 0-based plan step (`None`: commands outside any step).
+    pub step: Option<usize>,
+    pub commands: Vec<CommandRecord>,
+    /// Tube states when the step ended (or failed).
+    pub tubes: Vec<TubeState>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TracePose {
+    pub name: String,
+    pub centre: [f64; 3],
+    /// Rotation quaternion `[x, y, z, w]`.
+    pub rotation: [f64; 4],
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TraceFrame {
+    pub time: f64,
+    pub step: Option<usize>,
+    pub tubes: Vec<TracePose>,
+    /// Each arm's six joint angles, radians.
+    pub arms: Vec<[f64; 6]>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WeldRecord {
+    pub a: String,
+    pub b: String,
+    pub point: [f64; 3],
+    /// Gap between the tube surfaces when welded, mm.
+    pub gap: f64,
+    pub step: Option<usize>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum JointKind {
+    Corner90,
+    Tee,
+    Butt,
+}
+
+impl JointKind {
+    pub fn from_pred(p: &str) -> Option<JointKind> {
+        match p {
+            "corner90" => Some(JointKind::Corner90),
+            "tee" => Some(JointKind::Tee),
+            "butt" => Some(JointKind::Butt),
+            _ => None,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            JointKind::Corner90 => "corner90",
+            JointKind::Tee => "tee",
+            JointKind::Butt => "butt",
+        }
+    }
+}
+
+/// Two tubes that touch at the end, classified from their poses.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct JointFound {
+    pub a: String,
+    pub b: String,
+    pub kind: Option<JointKind>,
+    /// For a tee: the tube whose end meets the other's side.
+    pub stem: Option<String>,
+    pub angle_deg: f64,
+    /// Distance between the two axes' closest points, mm.
+    pub distance_mm: f64,
+    pub welded: bool,
+    pub point: [f64; 3],
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GoalCheck {
+    pub goal: String,
+    pub expected: JointKind,
+    pub found: Option<JointKind>,
+    pub welded: bool,
+    pub verified: bool,
+    pub note: String,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FinalPose {
+    pub name: String,
+    pub centre: [f64; 3],
+    pub yaw_deg: f64,
+    pub tilt_deg: f64,
+    /// The fastener whose seat this tube was placed in, and the pose error from it.
+    pub fixture: Option<String>,
+    pub error_mm: Option<f64>,
+    pub error_deg: Option<f64>,
+}
+
+/// After the program: clamps opened and the assembly left to settle.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HoldCheck {
+    pub settle_s: f64,
+    pub max_drift_mm: f64,
+    pub max_drift_deg: f64,
+    pub held: bool,
+    /// Tubes lifted with their assembly in the lift test, and how far each rose, mm.
+    pub lifted: Vec<(String, f64)>,
+    pub note: String,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    /// Every goal joint exists physically, welded, of the goal's type, and the welds held.
+    AllVerified,
+    /// A command failed (or the hold check failed): see `failure`.
+    ExecutionFailed,
+    /// The program ran, but some goal joint is not there.
+    GoalsUnmet,
+}
+
+/// What the sandbox draws: the geometry of the cell.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Sketch {
+    pub table: ([f64; 2], [f64; 2]),
+    /// name, base, reach.
+    pub robots: Vec<(String, [f64; 2], f64)>,
+    /// name, centre.
+    pub containers: Vec<(String, [f64; 2])>,
+    /// name, believed centre, actual centre, angle in degrees.
+    pub fasteners: Vec<(String, [f64; 2], [f64; 2], f64)>,
+    /// name, length, radius.
+    pub tubes: Vec<(String, f64, f64)>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Report {
+    pub verdict: Verdict,
+    pub failure: Option<Failure>,
+    pub goals: Vec<GoalCheck>,
+    pub joints: Vec<JointFound>,
+    pub welds: Vec<WeldRecord>,
+    pub hold: Option<HoldCheck>,
+    pub final_poses: Vec<FinalPose>,
+    pub steps: Vec<StepRecord>,
+    pub events: Vec<Event>,
+    pub faults: Vec<Fault>,
+    pub sim_time_s: f64,
+    pub physics_steps: u64,
+    pub dt: f64,
+    pub sketch: Sketch,
+    #[serde(skip)]
+    pub trace: Vec<TraceFrame>,
+}
+
+fn r1(x: f64) -> f64 {
+    (x * 10.0).round() / 10.0
+}
+
+impl Report {
+    pub fn all_verified(&self) -> bool {
+        self.verdict == Verdict::AllVerified
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+
+    /// The pose trace (one frame per plan step end, more if `trace_every` was set) as JSON.
+    pub fn trace_json(&self) -> String {
+        serde_json::to_string(&self.trace).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+
+    /// The table a person reads.
+    pub fn human(&self) -> String {
+        let mut s = String::new();
+        s.push_str("step  command                                    sim t (s)  outcome\n");
+        for rec in &self.steps {
+            let label = rec.step.map_or("-".to_string(), |n| (n + 1).to_string());
+            for c in &rec.commands {
+                s.push_str(&format!(
+                    "{label:<5} {:<42} {:>9.2}  {}\n",
+                    c.call, c.end, c.outcome
+                ));
+            }
+        }
+        if !self.welds.is_empty() || !self.goals.is_empty() {
+            s.push_str("\ngoal                     found      welded  verified\n");
+            for g in &self.goals {
+                s.push_str(&format!(
+                    "{:<24} {:<10} {:<7} {}{}\n",
+                    g.goal,
+                    g.found.map_or("none", JointKind::name),
+                    if g.welded { "yes" } else { "no" },
+                    if g.verified { "yes" } else { "NO" },
+                    if g.note.is_empty() {
+                        String::new()
+                    } else {
+                        format!("  ({})", g.note)
+                    }
+                ));
+            }
+        }
+        if !self.final_poses.is_empty() {
+            s.push_str("\ntube       x (mm)   y (mm)   z (mm)   yaw (°)  fixture     error\n");
+            for p in &self.final_poses {
+                let err = match (p.error_mm, p.error_deg) {
+                    (Some(m), Some(d)) => format!("{m:.2} mm / {d:.2}°"),
+                    _ => String::new(),
+                };
+                s.push_str(&format!(
+                    "{:<10} {:>8.1} {:>8.1} {:>8.1} {:>8.1}  {:<11} {}\n",
+                    p.name,
+                    p.centre[0],
+                    p.centre[1],
+                    p.centre[2],
+                    p.yaw_deg,
+                    p.fixture.as_deref().unwrap_or("-"),
+                    err
+                ));
+            }
+        }
+        if let Some(h) = &self.hold {
+            s.push_str(&format!(
+                "\nhold check: clamps opened, {:.1} s settle: drift {:.2} mm / {:.2}°{}{}\n",
+                h.settle_s,
+                h.max_drift_mm,
+                h.max_drift_deg,
+                if h.lifted.is_empty() {
+                    String::new()
+                } else {
+                    format!(", lift raised {} tube(s) together", h.lifted.len())
+                },
+                if h.held { "" } else { " — FAILED" }
+            ));
+            if !h.note.is_empty() {
+                s.push_str(&format!("  {}\n", h.note));
+            }
+        }
+        s.push_str(&format!(
+            "\nsimulated {:.2} s in {} physics steps of {:.2} ms\n",
+            self.sim_time_s,
+            self.physics_steps,
+            self.dt * 1000.0
+        ));
+        match (&self.verdict, &self.failure) {
+            (Verdict::AllVerified, _) => s.push_str(&format!(
+                "all joints verified ({} of {})\n",
+                self.goals.len(),
+                self.goals.len()
+            )),
+            (_, Some(f)) => s.push_str(&format!("execution failed at {f}\n")),
+            (_, None) => {
+                let missing = self.goals.iter().filter(|g| !g.verified).count();
+                s.push_str(&format!("{missing} goal joint(s) not verified\n"))
+            }
+        }
+        s
+    }
+
+    pub(crate) fn round_for_output(&mut self) {
+        for p in &mut self.final_poses {
+            for v in &mut p.centre {
+                *v = (*v * 1000.0).round() / 1000.0;
+            }
+        }
+        self.sim_time_s = (self.sim_time_s * 1e6).round() / 1e6;
+        for j in &mut self.joints {
+            j.angle_deg = r1(j.angle_deg * 10.0) / 10.0;
+            j.distance_mm = r1(j.distance_mm * 100.0) / 100.0;
+        }
+    }
+}
