@@ -5,6 +5,7 @@ mod examples;
 mod lower;
 mod pddl;
 mod plan;
+mod repl;
 mod run;
 mod support;
 mod tidy;
