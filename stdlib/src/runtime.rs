@@ -161,8 +161,8 @@ struct State {
     robot_failed: bool,
     /// Scene declarations read so far (scene mode).
     declared: SceneSpec,
-    /// Stopped at the first non-scene call (scene mode).
-    scene_done: bool,
+    /// A scene declaration itself was wrong (scene mode).
+    scene_bad: bool,
 }
 
 struct Session {
@@ -200,8 +200,10 @@ fn run_script(
         .take()
         .ok_or_else(|| internal("the session was lost".into()))?;
     let state = session.state.into_inner();
+    // In scene mode only a wrong declaration fails; any other error ends the scene, and the
+    // run reports it where it happens.
     if let Err(e) = outcome
-        && !(is_scene && state.scene_done)
+        && !(is_scene && !state.scene_bad)
     {
         return Err(from_eval(
             &e,
@@ -499,6 +501,14 @@ impl Session {
 
     /// Scene mode: collect declarations; stop quietly at the first other call.
     fn declare(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
+        let r = self.declare_one(spec, args, pos);
+        if r.is_err() && spec.name.starts_with("scene_") {
+            self.state.borrow_mut().scene_bad = true;
+        }
+        r
+    }
+
+    fn declare_one(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
         let mut st = self.state.borrow_mut();
         match spec.name {
             "scene_object" => {
@@ -557,10 +567,7 @@ impl Session {
                 }
                 Ok(Dynamic::UNIT)
             }
-            _ => {
-                st.scene_done = true;
-                Err(Box::new(EvalAltResult::ErrorTerminated(Dynamic::UNIT, pos)))
-            }
+            _ => Err(Box::new(EvalAltResult::ErrorTerminated(Dynamic::UNIT, pos))),
         }
     }
 }

@@ -186,6 +186,61 @@ impl SourceMap {
     }
 }
 
+impl SourceMap {
+    /// Lines that place a runtime error of `script` in the plan and the `.asm` sources:
+    /// the plan step and its action call, the action function and its `do` block line.
+    pub fn context(&self, script: &str, err: &RuntimeError) -> Vec<String> {
+        let at = self.locate(err);
+        let text = |line: usize| {
+            script
+                .lines()
+                .nth(line.wrapping_sub(1))
+                .unwrap_or("")
+                .trim()
+                .to_string()
+        };
+        let mut out = Vec::new();
+        if let Some(step) = at.step {
+            let of = match self.n_steps() {
+                0 => String::new(),
+                n => format!(" of {n}"),
+            };
+            let call = [err.call_line, err.line]
+                .into_iter()
+                .flatten()
+                .find(|&l| matches!(self.origin(l), Some(Origin::Op { .. })));
+            match call {
+                Some(l) => out.push(format!(
+                    "plan step {}{of}: the call `{}` on line {l}",
+                    step + 1,
+                    text(l)
+                )),
+                None => out.push(format!("plan step {}{of}", step + 1)),
+            }
+        }
+        if let Some((action, line)) = at.body
+            && let Some(f) = self.actions.get(action.idx())
+        {
+            let origin = f
+                .origin
+                .as_deref()
+                .and_then(|o| o.rsplit_once(':'))
+                .and_then(|(file, l)| {
+                    l.parse::<usize>()
+                        .ok()
+                        .map(|l| format!(", at {file}:{}", l + line))
+                })
+                .unwrap_or_default();
+            out.push(format!(
+                "in `{}`, line {} of its do block{origin}",
+                f.name,
+                line + 1
+            ));
+        }
+        out
+    }
+}
+
 /// `name(N);` → N.
 fn call_arg(code: &str, name: &str) -> Option<usize> {
     let rest = code.strip_prefix(name)?.strip_prefix('(')?;
