@@ -125,36 +125,45 @@ impl BitMatrix {
         }
     }
 
-    /// `self |= other | otherᵀ`, via 64×64 block transposes.
-    pub fn or_symmetric(&mut self, other: &BitMatrix) {
-        for (a, b) in self.words.iter_mut().zip(&other.words) {
-            *a |= b;
+    /// `base | fresh | freshᵀ` where `base` is symmetric: `fresh` loses its bits already in
+    /// `base` first (in place), so only new bits go through the 64×64 block transposes.
+    pub fn symmetric_union(base: &BitMatrix, fresh: &mut BitMatrix) -> BitMatrix {
+        let rw = base.row_words;
+        let mut nonzero = vec![false; rw * rw];
+        let mut words: Vec<u64> = Vec::with_capacity(base.words.len());
+        for (i, (f, s)) in fresh.words.iter_mut().zip(&base.words).enumerate() {
+            *f &= !s;
+            if *f != 0 {
+                nonzero[(i / rw / 64) * rw + i % rw] = true;
+            }
+            words.push(s | *f);
         }
-        let rw = self.row_words;
+        let mut out = BitMatrix {
+            row_words: rw,
+            words,
+        };
+        let fresh = &fresh.words;
+        // Tiles of 8 word-columns so that each source cache line serves 8 blocks.
         let mut block = [0u64; 64];
-        for bi in 0..rw {
-            for bj in 0..rw {
-                let mut any = 0u64;
-                for (r, slot) in block.iter_mut().enumerate() {
-                    let w = other
-                        .words
-                        .get((bi * 64 + r) * rw + bj)
-                        .copied()
-                        .unwrap_or(0);
-                    *slot = w;
-                    any |= w;
-                }
-                if any == 0 {
-                    continue;
-                }
-                transpose64(&mut block);
-                for (c, &w) in block.iter().enumerate() {
-                    if let Some(dst) = self.words.get_mut((bj * 64 + c) * rw + bi) {
-                        *dst |= w;
+        for bj0 in (0..rw).step_by(8) {
+            for bi in 0..rw {
+                for bj in bj0..(bj0 + 8).min(rw) {
+                    if !nonzero[bi * rw + bj] {
+                        continue;
+                    }
+                    for (r, slot) in block.iter_mut().enumerate() {
+                        *slot = fresh.get((bi * 64 + r) * rw + bj).copied().unwrap_or(0);
+                    }
+                    transpose64(&mut block);
+                    for (c, &w) in block.iter().enumerate() {
+                        if let Some(dst) = out.words.get_mut((bj * 64 + c) * rw + bi) {
+                            *dst |= w;
+                        }
                     }
                 }
             }
         }
+        out
     }
 }
 
@@ -186,8 +195,7 @@ mod tests {
         for &(i, j) in &pairs {
             m.set(i, j);
         }
-        let mut s = BitMatrix::new(130);
-        s.or_symmetric(&m);
+        let s = BitMatrix::symmetric_union(&BitMatrix::new(130), &mut m);
         for &(i, j) in &pairs {
             assert!(s.get(i, j) && s.get(j, i), "({i},{j})");
         }

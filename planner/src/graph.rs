@@ -64,7 +64,7 @@ pub struct Graph<'t> {
     /// First fact level at which an operator's preconditions hold pairwise non-mutex: the
     /// operator can run in step `op_level + 1` (`u32::MAX`: not yet).
     pub op_level: Vec<u32>,
-    /// Achievers of each fact, ordered by `op_level` then id.
+    /// Achievers of each fact, by operator id.
     pub achievers: Vec<Vec<OpId>>,
     level_off: Option<usize>,
     available: Vec<OpId>,
@@ -129,6 +129,12 @@ impl<'t> Graph<'t> {
             available: Vec::new(),
             by_resource,
         }
+    }
+
+    /// Bytes one level takes for a task of `n_facts` facts.
+    pub fn bytes_per_level(n_facts: usize) -> usize {
+        let rw = n_facts.div_ceil(64);
+        rw * rw * 64 * 8 + rw * 8
     }
 
     /// Bytes one more level would take.
@@ -320,8 +326,8 @@ impl<'t> Graph<'t> {
                 }
             }
         }
-        let mut nonmutex = prev.nonmutex.clone();
-        nonmutex.or_symmetric(&witness);
+        let mut nonmutex = BitMatrix::symmetric_union(&prev.nonmutex, &mut witness);
+        drop(witness);
         for f in facts.iter() {
             nonmutex.set(f, f);
         }

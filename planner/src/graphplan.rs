@@ -14,6 +14,14 @@ use std::time::Instant;
 /// Runs Graphplan to a proven answer or a limit.
 pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
     let t0 = Instant::now();
+    // Level 0 and the two working matrices of the first extension must fit.
+    if let Err(l) = budget.check_memory(4 * Graph::bytes_per_level(task.facts.len())) {
+        stats.attempts.push((
+            Engine::Graphplan,
+            format!("planning graph would not fit: {l:?}"),
+        ));
+        return limit(l, stats);
+    }
     let mut bound = ResourceBound::new(task);
     let lb = bound.bound(&task.goal);
     stats.lower_bound = lb;
@@ -231,21 +239,7 @@ impl Search<'_, '_> {
         // Hardest goals (latest to appear) first; ties by id.
         let mut order: Vec<FactId> = goals.to_vec();
         order.sort_by_key(|g| (std::cmp::Reverse(self.graph.fact_level[g.idx()]), g.0));
-        let options: Vec<Vec<Choice>> = order
-            .iter()
-            .map(|&g| {
-                let mut opts = Vec::new();
-                if self.graph.has_fact(g, k - 1) {
-                    opts.push(Choice::Noop(g));
-                }
-                for &o in &self.graph.achievers[g.idx()] {
-                    if self.graph.op_in_step(o, k) {
-                        opts.push(Choice::Op(o));
-                    }
-                }
-                opts
-            })
-            .collect();
+        let mut options: Vec<Option<Vec<Choice>>> = vec![None; order.len()];
         // Iterative assignment: `next[i]` is the next option to try for goal `i`.
         let n = order.len();
         let mut next = vec![0usize; n];
@@ -287,8 +281,12 @@ impl Search<'_, '_> {
                 continue;
             }
             let mut placed = false;
-            while next[pos] < options[pos].len() {
-                let c = options[pos][next[pos]];
+            if options[pos].is_none() {
+                options[pos] = Some(self.options_for(g, k));
+            }
+            let opts = options[pos].as_deref().unwrap_or(&[]);
+            while next[pos] < opts.len() {
+                let c = opts[next[pos]];
                 next[pos] += 1;
                 if self.compatible(c, &chosen, k) {
                     chosen.push((pos, c));
@@ -307,6 +305,20 @@ impl Search<'_, '_> {
         }
         self.memo_add(&key, k);
         Ok(false)
+    }
+
+    /// Ways to make `g` true in step `k`: its no-op first, then achievers by level.
+    fn options_for(&self, g: FactId, k: usize) -> Vec<Choice> {
+        let mut opts = Vec::new();
+        if self.graph.has_fact(g, k - 1) {
+            opts.push(Choice::Noop(g));
+        }
+        for &o in &self.graph.achievers[g.idx()] {
+            if self.graph.op_in_step(o, k) {
+                opts.push(Choice::Op(o));
+            }
+        }
+        opts
     }
 
     /// Moves `pos` back to the latest goal with a choice, undoing it. False when none is left.

@@ -3,10 +3,10 @@
 //! statics and `==`/`!=` are folded away, negative preconditions become complement facts,
 //! and what is unreachable or irrelevant to the goal is pruned. Knows no search.
 
+use crate::fxhash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::join::{AtomTable, EqTest, JoinAtom, JoinSpec, join};
 use crate::task::{Fact, FactId, Operator, Task};
 use lang::model::{ActionId, Condition, ObjectId, PredId, Program, Term};
-use std::collections::{HashMap, HashSet};
 use std::fmt;
 
 /// Why a program could not be grounded.
@@ -59,12 +59,13 @@ struct Atoms {
 
 impl Atoms {
     fn intern(&mut self, pred: PredId, args: Vec<ObjectId>) -> AtomId {
-        if let Some(&id) = self.map.get(&(pred, args.clone())) {
+        let key = (pred, args);
+        if let Some(&id) = self.map.get(&key) {
             return id;
         }
         let id = self.list.len() as AtomId;
-        self.list.push((pred, args.clone()));
-        self.map.insert((pred, args), id);
+        self.list.push(key.clone());
+        self.map.insert(key, id);
         id
     }
 }
@@ -185,12 +186,28 @@ pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, Grou
         })
         .collect();
 
-    let mut seen: HashSet<(ActionId, Vec<ObjectId>)> = HashSet::new();
+    let mut seen: HashSet<(ActionId, Vec<ObjectId>)> = HashSet::default();
     let mut raw: Vec<RawOp> = Vec::new();
+    // The sizes of the fluent tables each action was last joined against: unchanged ⇒ skip.
+    let mut last_sizes: Vec<Option<Vec<usize>>> = vec![None; dom.actions.len()];
     loop {
         let before = raw.len();
         for (ai, action) in dom.actions.iter().enumerate() {
             let action_id = ActionId(ai as u32);
+            let sizes: Vec<usize> = action
+                .pre
+                .iter()
+                .filter_map(|c| match c {
+                    Condition::Lit(l) if l.positive && fluent[l.atom.pred.idx()] => {
+                        Some(reached[l.atom.pred.idx()].len())
+                    }
+                    Condition::Lit(_) | Condition::Eq { .. } => None,
+                })
+                .collect();
+            if last_sizes[ai].as_ref() == Some(&sizes) {
+                continue;
+            }
+            last_sizes[ai] = Some(sizes);
             let domain: Vec<Vec<bool>> = action
                 .params
                 .iter()
@@ -368,7 +385,7 @@ fn compile(
     let dom = &program.domain;
     let n_atoms = atoms.list.len();
     // Fact ids before renumbering: atom i is fact i; the complement of atom i is n_atoms + slot.
-    let mut neg_slot: HashMap<AtomId, u32> = HashMap::new();
+    let mut neg_slot: HashMap<AtomId, u32> = HashMap::default();
     let mut neg_order: Vec<AtomId> = Vec::new();
     let mut need_neg = |a: AtomId, neg_slot: &mut HashMap<AtomId, u32>| -> u32 {
         if let Some(&s) = neg_slot.get(&a) {
@@ -433,7 +450,7 @@ fn compile(
     for (ri, op) in raw.iter().enumerate() {
         let mut pre: Vec<u32> = op.pre.clone();
         pre.extend(op.neg_pre.iter().filter_map(|&a| neg_of(a)));
-        let add_set: HashSet<AtomId> = op.add.iter().copied().collect();
+        let add_set: &[AtomId] = &op.add;
         let mut add: Vec<u32> = op.add.clone();
         let mut del: Vec<u32> = op
             .del

@@ -2,15 +2,15 @@
 //! tuples, most selective atom first: never the cartesian product of the parameter types.
 //! Knows nothing of which tables are static or reachable; the grounder decides that.
 
+use crate::fxhash::{FxHashMap, FxHashSet};
 use lang::model::{ObjectId, Term};
-use std::collections::{HashMap, HashSet};
 
 /// The ground argument tuples of one predicate, with an index per (position, object).
 #[derive(Debug, Default, Clone)]
 pub struct AtomTable {
     pub tuples: Vec<Vec<ObjectId>>,
-    set: HashSet<Vec<ObjectId>>,
-    index: HashMap<(u32, ObjectId), Vec<u32>>,
+    set: FxHashSet<Vec<ObjectId>>,
+    index: FxHashMap<(u32, ObjectId), Vec<u32>>,
 }
 
 impl AtomTable {
@@ -112,11 +112,38 @@ fn step(
     done: &mut Vec<bool>,
     emit: &mut dyn FnMut(&[ObjectId]) -> bool,
 ) -> bool {
-    // Pick the not-yet-joined atom with the fewest candidate tuples.
+    // Pick the not-yet-joined atom with the fewest candidate tuples; a fully bound atom is
+    // a single membership test.
     let mut pick: Option<(usize, usize)> = None;
     for (ai, atom) in atoms.iter().enumerate() {
         if done.get(ai).copied().unwrap_or(true) {
             continue;
+        }
+        let mut buf = [ObjectId(0); 8];
+        let all_bound = atom.args.len() <= 8
+            && atom
+                .args
+                .iter()
+                .zip(buf.iter_mut())
+                .all(|(&t, slot)| match value(binding, t) {
+                    Some(o) => {
+                        *slot = o;
+                        true
+                    }
+                    None => false,
+                });
+        if all_bound {
+            if !atom.table.contains(&buf[..atom.args.len()]) {
+                return true;
+            }
+            if let Some(d) = done.get_mut(ai) {
+                *d = true;
+            }
+            let more = step(spec, atoms, binding, done, emit);
+            if let Some(d) = done.get_mut(ai) {
+                *d = false;
+            }
+            return more;
         }
         let cost = candidates(atom, binding).map_or(atom.table.len(), <[u32]>::len);
         if pick.is_none_or(|(_, c)| cost < c) {

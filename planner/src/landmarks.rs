@@ -1,8 +1,8 @@
 //! Admissible lower bounds on the number of steps from `uses` resources: disjoint action
 //! landmarks whose every operator uses one resource need that many distinct steps (operators
 //! sharing a resource are mutex). Landmarks come from goal achievers, regressed through
-//! aligned preconditions; each fact learns which of them it needs by a reachability test
-//! with the landmark removed. Knows nothing of the graph or the search.
+//! aligned preconditions; each fact learns which of them it needs by a decremental
+//! reachability test with the landmark removed. Knows nothing of the graph or the search.
 
 use crate::task::{FactId, Task};
 use std::collections::HashSet;
@@ -107,39 +107,58 @@ impl ResourceBound {
                 picked.push((ci, ri as u32));
             }
         }
-        // Which facts need each picked landmark: unreachable once its operators are removed.
+        // Which facts need each picked landmark: those that die when its operators are
+        // removed (decremental reachability; support cycles only make it credit fewer facts).
         let mut fact_lms: Vec<Vec<u32>> = vec![Vec::new(); n_facts];
-        let per_test = task
-            .ops
-            .iter()
-            .map(|o| o.pre.len() + o.add.len())
-            .sum::<usize>()
-            + n_facts;
-        let affordable = picked.len().saturating_mul(per_test) <= MAX_WORK;
+        let mut users: Vec<Vec<u32>> = vec![Vec::new(); n_facts];
+        for (oi, op) in task.ops.iter().enumerate() {
+            for p in &op.pre {
+                users[p.idx()].push(oi as u32);
+            }
+        }
+        let alive0: Vec<u32> = achievers.iter().map(|a| a.len() as u32).collect();
+        let mut alive = alive0.clone();
+        let mut op_dead = vec![false; task.ops.len()];
+        let mut fact_dead = vec![false; n_facts];
         let mut lm_resource = Vec::new();
-        let mut removed = vec![false; task.ops.len()];
+        let mut dead_ops: Vec<u32> = Vec::new();
+        let mut dead_facts: Vec<u32> = Vec::new();
         for (lm, &(ci, ri)) in picked.iter().enumerate() {
             lm_resource.push(ri);
+            let mut stack: Vec<u32> = Vec::new();
             for &o in &cands[ci] {
-                removed[o as usize] = true;
-            }
-            if affordable {
-                let reach = reachable_without(task, &removed);
-                for (f, lms) in fact_lms.iter_mut().enumerate() {
-                    if !reach[f] {
-                        lms.push(lm as u32);
-                    }
-                }
-            } else {
-                // Too large to test every fact: credit only the goals whose achievers it holds.
-                for g in &task.goal {
-                    if achievers[g.idx()].iter().all(|&o| removed[o as usize]) {
-                        fact_lms[g.idx()].push(lm as u32);
-                    }
+                if !op_dead[o as usize] {
+                    op_dead[o as usize] = true;
+                    dead_ops.push(o);
+                    stack.push(o);
                 }
             }
-            for &o in &cands[ci] {
-                removed[o as usize] = false;
+            while let Some(o) = stack.pop() {
+                for a in &task.ops[o as usize].add {
+                    let f = a.idx();
+                    alive[f] -= 1;
+                    if alive[f] == 0 && !init[f] && !fact_dead[f] {
+                        fact_dead[f] = true;
+                        dead_facts.push(f as u32);
+                        fact_lms[f].push(lm as u32);
+                        for &u in &users[f] {
+                            if !op_dead[u as usize] {
+                                op_dead[u as usize] = true;
+                                dead_ops.push(u);
+                                stack.push(u);
+                            }
+                        }
+                    }
+                }
+            }
+            for o in dead_ops.drain(..) {
+                op_dead[o as usize] = false;
+                for a in &task.ops[o as usize].add {
+                    alive[a.idx()] = alive0[a.idx()];
+                }
+            }
+            for f in dead_facts.drain(..) {
+                fact_dead[f as usize] = false;
             }
         }
         let n_lms = lm_resource.len();
@@ -184,48 +203,4 @@ impl ResourceBound {
         }
         self.counts.iter().copied().max().unwrap_or(0)
     }
-}
-
-fn reachable_without(task: &Task, removed: &[bool]) -> Vec<bool> {
-    let n = task.facts.len();
-    let mut reach = vec![false; n];
-    let mut users: Vec<Vec<u32>> = vec![Vec::new(); n];
-    let mut missing: Vec<usize> = vec![0; task.ops.len()];
-    for (oi, op) in task.ops.iter().enumerate() {
-        if removed[oi] {
-            continue;
-        }
-        missing[oi] = op.pre.len();
-        for p in &op.pre {
-            users[p.idx()].push(oi as u32);
-        }
-    }
-    let mut queue: Vec<usize> = Vec::new();
-    for f in &task.init {
-        if !reach[f.idx()] {
-            reach[f.idx()] = true;
-            queue.push(f.idx());
-        }
-    }
-    let mut ready: Vec<usize> = (0..task.ops.len())
-        .filter(|&o| !removed[o] && missing[o] == 0)
-        .collect();
-    loop {
-        while let Some(f) = queue.pop() {
-            for &o in &users[f] {
-                missing[o as usize] -= 1;
-                if missing[o as usize] == 0 {
-                    ready.push(o as usize);
-                }
-            }
-        }
-        let Some(o) = ready.pop() else { break };
-        for f in &task.ops[o].add {
-            if !reach[f.idx()] {
-                reach[f.idx()] = true;
-                queue.push(f.idx());
-            }
-        }
-    }
-    reach
 }

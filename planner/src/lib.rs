@@ -9,6 +9,7 @@ mod bits;
 mod budget;
 mod explain;
 pub mod ff;
+pub(crate) mod fxhash;
 pub mod graph;
 pub mod graphplan;
 mod ground;

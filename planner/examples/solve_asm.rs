@@ -1,0 +1,71 @@
+//! Plans one `.asm` file with the welding prelude and prints the outcome and timings:
+//! `cargo run -p planner --release --example solve_asm -- FILE [auto|graphplan|ff|bfs] [--optimal]`.
+//! A developer's tool for profiling the planner without the CLI.
+
+use planner::{Engine, Options, Outcome};
+use std::time::Instant;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let Some(path) = args.first() else {
+        eprintln!("usage: solve_asm FILE [auto|graphplan|ff|bfs] [--optimal]");
+        std::process::exit(2);
+    };
+    let engine = match args.get(1).map(String::as_str) {
+        Some("graphplan") => Engine::Graphplan,
+        Some("ff") => Engine::Ff,
+        Some("bfs") => Engine::Bfs,
+        _ => Engine::Auto,
+    };
+    let optimal = args.iter().any(|a| a == "--optimal");
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let preludes = [lang::Prelude {
+        path: "std::welding",
+        text: include_str!("../../stdlib/src/prelude/welding.asm"),
+        attrs: &[],
+    }];
+    let t0 = Instant::now();
+    let mut db = lang::SourceDb::new();
+    let file = db.add(path.clone(), text);
+    let compiled = lang::compile(&mut db, file, &preludes);
+    let Some(program) = compiled.program else {
+        eprint!("{}", lang::render_text(&db, &compiled.diagnostics, false));
+        std::process::exit(1);
+    };
+    let t1 = Instant::now();
+    let task = planner::ground(&program).unwrap_or_else(|e| panic!("{e}"));
+    let t2 = Instant::now();
+    let outcome = planner::solve(
+        &task,
+        &Options {
+            engine,
+            optimal,
+            ..Options::default()
+        },
+    );
+    let t3 = Instant::now();
+    match &outcome {
+        Outcome::Solved {
+            plan,
+            engine,
+            optimal,
+            ..
+        } => println!(
+            "solved by {} in {} steps ({} actions), optimal: {optimal}",
+            engine.name(),
+            plan.steps.len(),
+            plan.n_actions()
+        ),
+        Outcome::Unsolvable { why, .. } => {
+            println!("no plan: {}", planner::render_why(&program, &task, why))
+        }
+        Outcome::LimitReached { limit, .. } => println!("limit: {limit:?}"),
+    }
+    print!("{}", planner::render_stats(outcome.stats()));
+    println!(
+        "compile {:.1} ms, ground {:.1} ms, solve {:.1} ms",
+        (t1 - t0).as_secs_f64() * 1e3,
+        (t2 - t1).as_secs_f64() * 1e3,
+        (t3 - t2).as_secs_f64() * 1e3
+    );
+}
