@@ -120,7 +120,7 @@ const GROUPS: &[(Group, &str, &str)] = &[
 const INTRO: &str = "# The robot API
 
 <!-- Generated from stdlib/src/catalogue.rs by `stdlib::api_doc::render()`; do not edit by hand.
-     Regenerate with `UPDATE_EXPECT=1 cargo test -p stdlib --test api_doc`. -->
+     Regenerate with `UPDATE_EXPECT=1 cargo test -p stdlib --test stdlib api_doc`. -->
 
 A `do` block of an action and a lowered robot program are Rhai code that calls these functions.
 This page is generated from the catalogue in `stdlib/src/catalogue.rs`, the one list the engine registers and `asmplan check` checks calls against.
@@ -142,5 +142,22 @@ const OUTRO: &str = "
 5. The plan: for each step, a comment naming the step and its actions, `begin_step(N);`, one call of the action's function per plan action, and `end_step(N);`.
    With several robots each step's calls are grouped into tracks, one `track(robot);` line before each robot's share; a step's tracks may run concurrently and `end_step` is the barrier.
 
+Steps are counted from 1 in scripts (`begin_step(1)`); the `Robot` trait and the source map count from 0.
+
 Errors while running name the script line, the plan step and, through the source map, the action and its `.asm` line.
+
+## The recording robot
+
+`asmplan exec SCRIPT.rhai --dry-run` runs a script against a symbolic cell instead of physics.
+It logs every call (the trace it prints) and refuses, with the objects named:
+
+- picking an object from a place it is not in (`in` facts say where tubes start; an object no `in` fact places is untracked until first placed), or a tube clamped shut, or a tube already welded to another;
+- placing into a fastener that holds a tube or is closed (fasteners start closed: open, place, close);
+- shifting (`offset_x`, `offset_y`) a tube clamped in a closed fastener;
+- welding a tube to itself, a tube lying in a container, or a tube whose fastener is open;
+- a robot commanding a place it cannot reach, when the scene has `reach` facts;
+- an object of the wrong role (a container as the robot, a tube as a fastener, …; objects outside `std::welding`'s roles pass);
+- in a step with tracks, a command for another robot than the track's.
+
+After the last step every joint goal (`corner90`, `tee`, `butt`) must be welded and every `in` goal must hold.
 ";

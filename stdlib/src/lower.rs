@@ -3,12 +3,12 @@
 //! barriers and per-robot tracks), its source map, and the scene. The only writer of Rhai text.
 //! It reads the checked model and the grounded task; it never plans and never runs anything.
 
-use crate::check::{self, check_do_blocks};
+use crate::check::check_do_blocks;
 use crate::engine::float_literal;
 use crate::names;
 use crate::scene::{Handle, Kind, SceneFact, SceneObject, SceneSpec};
 use crate::source_map::{SourceMap, body_lines};
-use lang::model::{self, ActionId, Value};
+use lang::model::{self, Value};
 use lang::{Diagnostic, SourceDb};
 use planner::{OpId, Plan, Task};
 
@@ -56,6 +56,19 @@ impl std::fmt::Display for LowerError {
 impl std::error::Error for LowerError {}
 
 /// Lower `plan` (of `task`, grounded from `program`) to a robot program.
+///
+/// ```
+/// let mut db = lang::SourceDb::new();
+/// let file = db.add("t.asm", "domain d { type robot; pred done(robot);
+///     action Go(r: robot) { eff done(r); do { log(name(r)); } } }
+///     problem p: d { objects { arm: robot; } goal { done(arm); } }");
+/// let program = lang::compile(&mut db, file, &[]).program.unwrap();
+/// let task = planner::ground(&program).unwrap();
+/// let outcome = planner::solve(&task, &planner::Options::default());
+/// let lowered = stdlib::lower(&program, &task, outcome.plan().unwrap()).unwrap();
+/// assert!(lowered.script.contains("fn Go(r) {\n    log(name(r));\n}"));
+/// assert!(lowered.script.contains("begin_step(1);\nGo(arm);\nend_step(1);"));
+/// ```
 pub fn lower(program: &model::Program, task: &Task, plan: &Plan) -> Result<Program, LowerError> {
     lower_with(program, task, plan, &LowerOptions::default())
 }
@@ -526,23 +539,4 @@ impl<'a> Writer<'a> {
         }
         all
     }
-}
-
-/// The action each op of a lowered step calls, in script order.
-pub fn step_actions(program: &Program, task: &Task, step: usize) -> Vec<ActionId> {
-    program
-        .steps
-        .get(step)
-        .map(|ops| {
-            ops.iter()
-                .filter_map(|op| task.ops.get(op.idx()))
-                .map(|o| o.action)
-                .collect()
-        })
-        .unwrap_or_default()
-}
-
-/// The wrapper function text `check` compiles (re-exported for tests).
-pub fn do_block_wrapper(action: &model::Action, body: &str) -> String {
-    check::wrapper("do_block", action, body)
 }

@@ -71,6 +71,17 @@ impl std::fmt::Display for RuntimeError {
 impl std::error::Error for RuntimeError {}
 
 /// Run `script` against `robot` in the cell `scene`.
+///
+/// ```
+/// use stdlib::{Limits, RecordingRobot, SceneSpec};
+/// let scene = SceneSpec::default();
+/// let mut robot = RecordingRobot::new(&scene);
+/// let script = "begin_step(1);\nlog(`two is ${1 + 1}`);\nend_step(1);";
+/// let summary = stdlib::run(script, &mut robot, &scene, &Limits::default()).unwrap();
+/// assert_eq!((summary.steps, summary.log_lines), (1, 1));
+/// let err = stdlib::run("loop {}", &mut robot, &scene, &Limits::default()).unwrap_err();
+/// assert_eq!(err.kind, stdlib::ErrorKind::Limit);
+/// ```
 pub fn run(
     script: &str,
     robot: &mut dyn Robot,

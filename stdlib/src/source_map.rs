@@ -248,7 +248,7 @@ fn call_arg(code: &str, name: &str) -> Option<usize> {
 }
 
 /// The lines of a `do` block as the lowering writes them: without leading and trailing blank
-/// lines, the common indentation removed. Returns the index of the first kept line too.
+/// lines, the common indentation and trailing spaces removed. Returns the index of the first kept line too.
 pub fn body_lines(body: &DoBlock) -> (usize, Vec<&str>) {
     let all: Vec<&str> = body.text.lines().collect();
     let first = all
@@ -269,11 +269,12 @@ pub fn body_lines(body: &DoBlock) -> (usize, Vec<&str>) {
     let lines = kept
         .iter()
         .map(|l| {
-            if l.len() >= indent && l.is_char_boundary(indent) {
+            let l = if l.len() >= indent && l.is_char_boundary(indent) {
                 &l[indent..]
             } else {
                 l.trim_start()
-            }
+            };
+            l.trim_end()
         })
         .collect();
     (first, lines)
