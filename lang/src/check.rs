@@ -24,9 +24,7 @@ pub(crate) fn check(
     available: &[Prelude],
     diags: &mut Vec<Diagnostic>,
 ) -> Option<model::Program> {
-    let Some(main) = units.first() else {
-        return None;
-    };
+    let main = units.first()?;
     let mut ctx = Ctx {
         diags,
         poisoned: units
@@ -40,7 +38,8 @@ pub(crate) fn check(
 
     // Every domain of every unit, in order; the first of a name wins.
     let mut domains: Vec<(CheckedDomain, &Unit)> = Vec::new();
-    for unit in units {
+    // Preludes first: a `use` brings its domains in before the file's own.
+    for unit in units.iter().skip(1).chain(std::iter::once(main)) {
         for item in &unit.ast.items {
             let ast::Item::Domain(d) = item else { continue };
             if let Some((first, _)) = domains.iter().find(|(c, _)| c.model.name == d.name.name) {
@@ -74,15 +73,15 @@ pub(crate) fn check(
         .collect();
     let mut program = None;
     for (i, p) in problems.iter().enumerate() {
-        if i > 0 {
-            if let Some(first) = problems.first() {
-                ctx.error(
-                    Diagnostic::error("E0222", "a file can hold only one problem", p.name.span)
-                        .with_label(format!("second problem `{}`", p.name.name))
-                        .with_secondary(first.name.span, "the first problem is here")
-                        .with_hint("put each problem in a file of its own (domains can be shared with a module)"),
-                );
-            }
+        if i > 0
+            && let Some(first) = problems.first()
+        {
+            ctx.error(
+                Diagnostic::error("E0222", "a file can hold only one problem", p.name.span)
+                    .with_label(format!("second problem `{}`", p.name.name))
+                    .with_secondary(first.name.span, "the first problem is here")
+                    .with_hint("put each problem in a file of its own"),
+            );
         }
         let Some(index) = ctx.resolve_domain(p, &domains, units, available) else {
             continue;
@@ -129,6 +128,11 @@ impl Ctx<'_> {
         self.diags.push(diag);
     }
 
+    /// How many diagnostics have been reported so far.
+    pub(crate) fn reported(&self) -> usize {
+        self.diags.len()
+    }
+
     pub(crate) fn warning(&mut self, diag: Diagnostic) {
         if self.warn {
             self.diags.push(diag);
@@ -145,12 +149,25 @@ impl Ctx<'_> {
         candidates: impl IntoIterator<Item = &'c str>,
         fallback: Option<String>,
     ) {
+        self.unknown_in(code, what, "", name, candidates, fallback);
+    }
+
+    /// Like `unknown`, with `context` after the name (" in action `A`").
+    pub(crate) fn unknown_in<'c>(
+        &mut self,
+        code: &'static str,
+        what: &str,
+        context: &str,
+        name: &Ident,
+        candidates: impl IntoIterator<Item = &'c str>,
+        fallback: Option<String>,
+    ) {
         if self.poisoned.contains(&name.name) {
             return;
         }
-        let mut diag =
-            Diagnostic::error(code, format!("unknown {what} `{}`", name.name), name.span)
-                .with_label(format!("no {what} of this name"));
+        let message = format!("unknown {what} `{}`{context}", name.name);
+        let mut diag = Diagnostic::error(code, message, name.span)
+            .with_label(format!("no {what} of this name"));
         if let Some(hint) =
             suggest::did_you_mean(suggest::closest(&name.name, candidates)).or(fallback)
         {

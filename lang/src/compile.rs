@@ -130,7 +130,7 @@ fn parse_unit(
     let text = db.text(file);
     let lexed = lexer::lex(file, text);
     let mut syntax_errors = has_errors(&lexed.diagnostics);
-    diagnostics.extend(lexed.diagnostics);
+    let mut syntax = lexed.diagnostics;
     let parsed = parser::parse(file, &lexed.tokens, text.len());
     let cutoff = lexed.delimiter_trouble.unwrap_or(usize::MAX);
     let mut seen = BTreeSet::new();
@@ -140,15 +140,36 @@ fn parse_unit(
         if span.start >= cutoff || !seen.insert((span.start, span.end)) {
             continue;
         }
-        diagnostics.push(syntax_diagnostic(file, text, error));
+        let mut diag = syntax_diagnostic(file, text, error);
+        // A `;` expected where the next line begins: say which line lacks it.
+        let before = lexed.tokens.partition_point(|(_, s)| s.end <= span.start);
+        if let Some((_, prev)) = before.checked_sub(1).and_then(|i| lexed.tokens.get(i))
+            && diag.hint.is_none()
+            && diag.message.contains("`;`")
+            && text
+                .get(prev.end..span.start)
+                .is_some_and(|gap| gap.contains('\n'))
+        {
+            let (line, _) = db.line_col(file, prev.end as u32);
+            diag = diag.with_hint(format!("is a `;` missing at the end of line {line}?"));
+        }
+        syntax.push(diag);
     }
+    syntax.sort_by_key(|d| d.primary.span.start);
+    diagnostics.extend(syntax);
     let mut poisoned = BTreeSet::new();
     for skipped in &parsed.skipped {
-        for (token, span) in &lexed.tokens {
-            if span.start >= skipped.start && span.end <= skipped.end {
-                if let Token::Ident(name) = token {
-                    poisoned.insert((*name).to_string());
-                }
+        let first = lexed
+            .tokens
+            .partition_point(|(_, s)| s.start < skipped.start);
+        let inside = lexed
+            .tokens
+            .iter()
+            .skip(first)
+            .take_while(|(_, s)| s.end <= skipped.end);
+        for (token, _) in inside {
+            if let Token::Ident(name) = token {
+                poisoned.insert((*name).to_string());
             }
         }
     }
@@ -185,13 +206,13 @@ fn syntax_diagnostic(file: FileId, text: &str, error: &parser::ParseError<'_, '_
                 Span::new(file, span.start, span.end),
             )
             .with_label(format!("expected {wanted}"));
-            if let Token::Kw(keyword) = found {
-                if expected.iter().any(|e| e == "a name") {
-                    diag = diag.with_hint(format!(
-                        "`{}` is a keyword and cannot be used as a name",
-                        keyword.as_str()
-                    ));
-                }
+            if let Token::Kw(keyword) = found
+                && expected.iter().any(|e| e == "a name")
+            {
+                diag = diag.with_hint(format!(
+                    "`{}` is a keyword and cannot be used as a name",
+                    keyword.as_str()
+                ));
             }
             diag
         }

@@ -223,7 +223,9 @@ impl<'src> Lexer<'src> {
                                 "no `.asm` construct nests this deep; look for runaway brackets",
                             ),
                         );
-                        self.trouble(start);
+                        // Everything inside the outermost open bracket is suspect.
+                        let outermost = self.open.first().map_or(start, |&(_, at)| at);
+                        self.trouble(outermost);
                         // Stop here: what follows cannot be parsed sensibly, and unclosed
                         // brackets below this point are the same mistake.
                         self.open.clear();
@@ -311,9 +313,13 @@ impl<'src> Lexer<'src> {
                     ),
                 );
                 self.trouble(at);
-                // Resynchronise: close brackets up to a matching one, if any is open.
-                if let Some(depth) = self.open.iter().rposition(|&(o, _)| closer_of(o) == byte) {
-                    self.open.truncate(depth);
+                // Resynchronise: close brackets up to a matching one if one is open (the
+                // inner ones were left unclosed), else take it as a typo for the right closer.
+                match self.open.iter().rposition(|&(o, _)| closer_of(o) == byte) {
+                    Some(depth) => self.open.truncate(depth),
+                    None => {
+                        self.open.pop();
+                    }
                 }
             }
             None => {
@@ -537,9 +543,7 @@ impl<'src> Lexer<'src> {
             self.pos += 1;
             if b == b'\\' {
                 self.pos += 1;
-            } else if b == quote {
-                return;
-            } else if b == b'\n' && quote != b'`' {
+            } else if b == quote || (b == b'\n' && quote != b'`') {
                 return;
             }
         }

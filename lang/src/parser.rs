@@ -3,6 +3,10 @@
 //! next statement keyword, so one mistake does not hide the next. It knows the grammar only:
 //! names are not resolved here.
 
+// Whether a chumsky combinator is `Copy` depends on what it wraps; cloning them all keeps the
+// grammar readable and stable when one of them changes.
+#![allow(clippy::clone_on_copy)]
+
 use chumsky::input::ValueInput;
 use chumsky::prelude::*;
 
@@ -90,24 +94,20 @@ fn skip_statement<'tok, 'src: 'tok, I>(
 where
     I: ValueInput<'tok, Token = Token<'src>, Span = SimpleSpan>,
 {
-    let group = |open: Token<'src>, close: Token<'src>| {
-        nested_delimiters(
-            open,
-            close,
-            [
-                (Token::LBrace, Token::RBrace),
-                (Token::LParen, Token::RParen),
-                (Token::LBracket, Token::RBracket),
-            ],
-            |_| (),
-        )
+    // Each bracket kind once: listing the opening pair among the others too would make
+    // every nesting level try it twice, exponential in the depth.
+    let group = |open: Token<'src>, close: Token<'src>, others: [(Token<'src>, Token<'src>); 2]| {
+        nested_delimiters(open, close, others, |_| ())
     };
-    let brace_block = group(Token::LBrace, Token::RBrace)
+    let braces = (Token::LBrace, Token::RBrace);
+    let parens = (Token::LParen, Token::RParen);
+    let brackets = (Token::LBracket, Token::RBracket);
+    let brace_block = group(braces.0, braces.1, [parens, brackets])
         .then(just(Token::Semi).or_not())
         .ignored();
     let inner = choice((
-        group(Token::LParen, Token::RParen),
-        group(Token::LBracket, Token::RBracket),
+        group(parens.0, parens.1, [braces, brackets]),
+        group(brackets.0, brackets.1, [braces, parens]),
     ));
     let mut stop_set = stops;
     stop_set.extend([Token::Semi, Token::RBrace, Token::LBrace]);
@@ -513,8 +513,9 @@ where
             ])
             .map(|s| (None, vec![s])),
         ))
-        // A `}` with nothing open at the top level (the lexer reports it) is skipped.
-        .or(just(Token::RBrace).map_with(|_, e| (None, vec![e.span()])));
+        // What statement recovery cannot start on, a `}` with nothing open or a `{` never
+        // closed (the lexer reports both), is skipped a token at a time.
+        .or(any().map_with(|_, e| (None, vec![e.span()])));
 
     item.repeated()
         .collect::<Vec<_>>()

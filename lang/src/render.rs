@@ -97,17 +97,29 @@ fn report<'a>(
         .with_config(config)
         .with_code(diag.code)
         .with_message(&diag.message);
-    let mut label = Label::new(primary).with_color(main_color).with_order(0);
-    if !diag.primary.message.is_empty() {
-        label = label.with_message(&diag.primary.message);
+    // Labels in source order: ariadne starts a new snippet whenever a label's line comes
+    // before the previous label's, which would split one file into several snippets.
+    let mut labels: Vec<(std::ops::Range<usize>, FileId, Color, &str)> = vec![(
+        primary.1.clone(),
+        primary.0,
+        main_color,
+        diag.primary.message.as_str(),
+    )];
+    for secondary in &diag.secondary {
+        let (file, range) = clamp(db, secondary.span);
+        labels.push((range, file, Color::Blue, secondary.message.as_str()));
     }
-    builder = builder.with_label(label);
-    for (i, secondary) in diag.secondary.iter().enumerate() {
-        let mut label = Label::new(clamp(db, secondary.span))
-            .with_color(Color::Blue)
-            .with_order(i as i32 + 1);
-        if !secondary.message.is_empty() {
-            label = label.with_message(&secondary.message);
+    let mut order: Vec<usize> = (0..labels.len()).collect();
+    order.sort_by_key(|&i| labels.get(i).map(|(r, f, _, _)| (*f, r.start, r.end)));
+    for (rank, &i) in order.iter().enumerate() {
+        let Some((range, file, color, message)) = labels.get(i) else {
+            continue;
+        };
+        let mut label = Label::new((*file, range.clone()))
+            .with_color(*color)
+            .with_order(rank as i32);
+        if !message.is_empty() {
+            label = label.with_message(message);
         }
         builder = builder.with_label(label);
     }

@@ -299,6 +299,7 @@ fn check_action(
     a: &ast::ActionDecl,
     warn: bool,
 ) -> model::Action {
+    let reported_before = ctx.reported();
     let mut params: Vec<model::Param> = Vec::new();
     for p in &a.params {
         if let Some(first) = params.iter().find(|q| q.name == p.name.name) {
@@ -365,6 +366,7 @@ fn check_action(
                 let l = scope.param(ctx, left);
                 let r = scope.param(ctx, right);
                 if let (Some(l), Some(r)) = (l, r) {
+                    compare_types(ctx, checked, &scope, (left, l), (right, r), *equal, *span);
                     pre.push(model::Condition::Eq {
                         a: Term::Param(l),
                         b: Term::Param(r),
@@ -400,7 +402,8 @@ fn check_action(
             );
         }
     }
-    if warn {
+    // After an error in the action, "unused" is likely a consequence (a misspelt use).
+    if warn && ctx.reported() == reported_before {
         for (i, p) in params.iter().enumerate() {
             let in_body = a.bodies.iter().any(|b| mentions_word(&b.text, &p.name));
             if used.get(i) == Some(&false) && !in_body && !p.name.starts_with('_') {
@@ -426,6 +429,47 @@ fn check_action(
         eff,
         body,
     }
+}
+
+/// E0205: `a == b` or `a != b` between parameters no object can fill both of.
+fn compare_types(
+    ctx: &mut Ctx<'_>,
+    checked: &CheckedDomain,
+    scope: &ActionScope<'_>,
+    (left, l): (&Ident, u32),
+    (right, r): (&Ident, u32),
+    equal: bool,
+    span: Span,
+) {
+    let (Some(lp), Some(rp)) = (scope.params.get(l as usize), scope.params.get(r as usize)) else {
+        return;
+    };
+    let model = &checked.model;
+    if model.is_subtype(lp.ty, rp.ty) || model.is_subtype(rp.ty, lp.ty) {
+        return;
+    }
+    let outcome = if equal { "never holds" } else { "always holds" };
+    ctx.error(
+        Diagnostic::error(
+            "E0205",
+            format!(
+                "`{}` is a `{}` and `{}` is a `{}`: no object is both, so this comparison {outcome}",
+                left.name,
+                model.ty(lp.ty).name,
+                right.name,
+                model.ty(rp.ty).name
+            ),
+            span,
+        )
+        .with_label(format!("compares unrelated types, {outcome}"))
+        .with_secondary(lp.span, "declared here")
+        .with_secondary(rp.span, "declared here")
+        .with_hint(if equal {
+            "the action could never be applied: check the parameter types"
+        } else {
+            "remove the comparison, or check the parameter types"
+        }),
+    );
 }
 
 /// Whether `word` occurs in `text` as a whole identifier.
@@ -475,8 +519,8 @@ impl ActionScope<'_> {
         } else {
             format!("{rule}: {}", super::quoted_list(&list))
         };
-        let what = format!("parameter of `{}`", self.action);
-        ctx.unknown(code, &what, name, names, Some(fallback));
+        let context = format!(" in action `{}`", self.action);
+        ctx.unknown_in(code, "parameter", &context, name, names, Some(fallback));
     }
 }
 
@@ -533,7 +577,7 @@ fn schema_literal(
         }
         terms.push(Term::Param(index));
     }
-    ok.then(|| model::Literal {
+    ok.then_some(model::Literal {
         positive: lit.positive,
         atom: model::Atom {
             pred,

@@ -260,10 +260,11 @@ fn check_attrs(
                 } else {
                     format!("a `{ty_name}` takes {}", super::quoted_list(&names))
                 };
-                let what = format!("attribute for a `{ty_name}`");
-                ctx.unknown(
+                let context = format!(" for a `{ty_name}`");
+                ctx.unknown_in(
                     "E0219",
-                    &what,
+                    "attribute",
+                    &context,
                     &attr.name,
                     names.iter().copied(),
                     Some(fallback),
@@ -319,7 +320,8 @@ fn warn_untouchable_objects(ctx: &mut Ctx<'_>, checked: &CheckedDomain, objects:
             .param_types
             .iter()
             .any(|&p| checked.model.is_subtype(object.ty, p));
-        if takes || reported.contains(&object.ty) {
+        // Objects of an unknown type were given `object`; the error says enough.
+        if takes || object.ty == TypeId(0) || reported.contains(&object.ty) {
             continue;
         }
         reported.push(object.ty);

@@ -1,0 +1,6 @@
+use test::cell;
+
+problem p: cell {
+    objects { r: robot; }
+}
+/* this comment never ends

@@ -1,0 +1,3 @@
+hello world;
+domain d { type t; pred p(t); action A(x: t) { eff p(x); } }
+problem x: d { objects { a: t; } goal { p(a); } }

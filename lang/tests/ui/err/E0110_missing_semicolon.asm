@@ -1,0 +1,6 @@
+domain d {
+    type t
+    pred p(t);
+    action A(x: t) { eff p(x); }
+}
+problem x: d { objects { a: t; } goal { p(a); } }

@@ -1,0 +1,1 @@
+problem x: cell { objects { a: robot; } }

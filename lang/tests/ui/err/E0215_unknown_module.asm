@@ -1,0 +1,4 @@
+use std::weldin;
+use nothing::here;
+
+problem x: welding { }
