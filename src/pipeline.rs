@@ -67,11 +67,16 @@ pub fn read(path: &Path) -> Result<String, String> {
 }
 
 pub fn io_reason(e: &std::io::Error) -> String {
-    match e.kind() {
-        std::io::ErrorKind::NotFound => "no such file".to_string(),
-        std::io::ErrorKind::PermissionDenied => "permission denied".to_string(),
-        std::io::ErrorKind::IsADirectory => "is a directory".to_string(),
-        _ => e.to_string(),
+    use std::io::ErrorKind;
+    let kind = e.kind();
+    if kind == ErrorKind::NotFound {
+        "no such file".to_string()
+    } else if kind == ErrorKind::PermissionDenied {
+        "permission denied".to_string()
+    } else if kind == ErrorKind::IsADirectory {
+        "is a directory".to_string()
+    } else {
+        e.to_string()
     }
 }
 

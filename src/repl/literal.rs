@@ -16,7 +16,7 @@ pub struct Call {
 }
 
 /// Parse `!? name(arg, …)` items separated by commas, with an optional final `;`.
-pub fn parse_calls(file: FileId, text: &str) -> Result<Vec<Call>, Diagnostic> {
+pub fn parse_calls(file: FileId, text: &str) -> Result<Vec<Call>, Box<Diagnostic>> {
     let mut p = Cursor { file, text, pos: 0 };
     let mut out = Vec::new();
     loop {
@@ -98,7 +98,7 @@ impl Cursor<'_> {
         }
     }
 
-    fn ident(&mut self, what: &str) -> Result<(String, Span), Diagnostic> {
+    fn ident(&mut self, what: &str) -> Result<(String, Span), Box<Diagnostic>> {
         let rest = self.rest();
         let len: usize = rest
             .char_indices()
@@ -116,22 +116,25 @@ impl Cursor<'_> {
         Ok((word, Span::new(self.file, start, self.pos)))
     }
 
-    fn expected(&self, what: &str) -> Diagnostic {
+    fn expected(&self, what: &str) -> Box<Diagnostic> {
         let found = self.rest().chars().next();
         let end = self.pos + found.map_or(0, char::len_utf8);
         let found = found.map_or("the end of the line".to_string(), |c| format!("`{c}`"));
-        Diagnostic::error(
+        let d = Diagnostic::error(
             "E0701",
             format!("expected {what}, found {found}"),
             Span::new(self.file, self.pos, end),
+        );
+        Box::new(
+            d.with_label(format!("expected {what}")).with_hint(
+                "write facts as `pred(obj, …)`, separated by commas; `!pred(…)` negates",
+            ),
         )
-        .with_label(format!("expected {what}"))
-        .with_hint("write facts as `pred(obj, …)`, separated by commas; `!pred(…)` negates")
     }
 }
 
 /// Resolve an object name, with "did you mean".
-pub fn object(program: &Program, name: &str, span: Span) -> Result<ObjectId, Diagnostic> {
+pub fn object(program: &Program, name: &str, span: Span) -> Result<ObjectId, Box<Diagnostic>> {
     program.problem.object_named(name).ok_or_else(|| {
         let names = program.problem.objects.iter().map(|o| o.name.as_str());
         let mut d = Diagnostic::error("E0703", format!("unknown object `{name}`"), span)
@@ -139,12 +142,12 @@ pub fn object(program: &Program, name: &str, span: Span) -> Result<ObjectId, Dia
         if let Some(h) = lang::suggest::did_you_mean(lang::suggest::closest(name, names)) {
             d = d.with_hint(h);
         }
-        d
+        Box::new(d)
     })
 }
 
 /// Resolve `pred(args)` to a ground literal, checking arity and argument types.
-pub fn literal(program: &Program, call: &Call) -> Result<GroundLiteral, Diagnostic> {
+pub fn literal(program: &Program, call: &Call) -> Result<GroundLiteral, Box<Diagnostic>> {
     let domain = &program.domain;
     let pred: PredId = domain.pred_named(&call.name).ok_or_else(|| {
         let names = domain.preds.iter().map(|p| p.name.as_str());
@@ -157,41 +160,45 @@ pub fn literal(program: &Program, call: &Call) -> Result<GroundLiteral, Diagnost
         if let Some(h) = lang::suggest::did_you_mean(lang::suggest::closest(&call.name, names)) {
             d = d.with_hint(h);
         }
-        d
+        Box::new(d)
     })?;
     let decl = domain.pred(pred);
     if decl.params.len() != call.args.len() {
-        return Err(Diagnostic::error(
-            "E0704",
-            format!(
-                "`{}` takes {} argument{}, {} given",
-                decl.name,
-                decl.params.len(),
-                if decl.params.len() == 1 { "" } else { "s" },
-                call.args.len()
-            ),
-            call.span,
-        )
-        .with_label("wrong number of arguments")
-        .with_hint(signature(program, pred)));
+        return Err(Box::new(
+            Diagnostic::error(
+                "E0704",
+                format!(
+                    "`{}` takes {} argument{}, {} given",
+                    decl.name,
+                    decl.params.len(),
+                    if decl.params.len() == 1 { "" } else { "s" },
+                    call.args.len()
+                ),
+                call.span,
+            )
+            .with_label("wrong number of arguments")
+            .with_hint(signature(program, pred)),
+        ));
     }
     let mut args = Vec::new();
     for ((name, span), &ty) in call.args.iter().zip(&decl.params) {
         let o = object(program, name, *span)?;
         let oty = program.problem.object(o).ty;
         if !domain.is_subtype(oty, ty) {
-            return Err(Diagnostic::error(
-                "E0705",
-                format!(
-                    "`{name}` is a {}, but `{}` expects a {} here",
-                    domain.ty(oty).name,
-                    decl.name,
-                    domain.ty(ty).name
-                ),
-                *span,
-            )
-            .with_label(format!("expected a {}", domain.ty(ty).name))
-            .with_hint(signature(program, pred)));
+            return Err(Box::new(
+                Diagnostic::error(
+                    "E0705",
+                    format!(
+                        "`{name}` is a {}, but `{}` expects a {} here",
+                        domain.ty(oty).name,
+                        decl.name,
+                        domain.ty(ty).name
+                    ),
+                    *span,
+                )
+                .with_label(format!("expected a {}", domain.ty(ty).name))
+                .with_hint(signature(program, pred)),
+            ));
         }
         args.push(o);
     }

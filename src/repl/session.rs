@@ -265,13 +265,13 @@ impl Session {
         let file = self.new_input(text);
         let program = self.need_program()?;
         let calls: Vec<Call> =
-            literal::parse_calls(file, text).map_err(|d| Reply::say(self.render(&[d])))?;
+            literal::parse_calls(file, text).map_err(|d| Reply::say(self.render(&[*d])))?;
         let mut lits = Vec::new();
         let mut errors = Vec::new();
         for call in &calls {
             match literal::literal(program, call) {
                 Ok(l) => lits.push(l),
-                Err(d) => errors.push(d),
+                Err(d) => errors.push(*d),
             }
         }
         if errors.is_empty() {
@@ -419,7 +419,7 @@ impl Session {
         };
         let calls = match literal::parse_calls(file, arg) {
             Ok(c) => c,
-            Err(d) => return Reply::say(self.render(&[d])),
+            Err(d) => return Reply::say(self.render(&[*d])),
         };
         let mut out = Vec::new();
         for call in calls {
@@ -449,7 +449,7 @@ impl Session {
                 ));
                 continue;
             }
-            let args: Result<Vec<ObjectId>, Diagnostic> = call
+            let args: Result<Vec<ObjectId>, Box<Diagnostic>> = call
                 .args
                 .iter()
                 .map(|(n, s)| literal::object(program, n, *s))
@@ -457,7 +457,7 @@ impl Session {
             let args = match args {
                 Ok(a) => a,
                 Err(d) => {
-                    out.push(self.render(&[d]));
+                    out.push(self.render(&[*d]));
                     continue;
                 }
             };

@@ -8,7 +8,11 @@ const EXAMPLES: &[(&str, i32, &str)] = &[
     ("corner", 0, "plan: 3 steps, 3 actions"),
     ("tee", 0, "plan: 3 steps, 3 actions"),
     ("butt", 0, "plan: 3 steps, 3 actions"),
-    ("frame", 0, "plan: 8 steps, 8 actions (engine graphplan; the step count is proven optimal)"),
+    (
+        "frame",
+        0,
+        "plan: 8 steps, 8 actions (engine graphplan; the step count is proven optimal)",
+    ),
     ("two_arms", 0, "plan: 8 steps, 16 actions"),
     ("kitting", 0, "plan: 6 steps, 6 actions"),
     ("no_plan_unreachable", 3, "corner90(tube1, tube2)"),
@@ -20,15 +24,27 @@ fn the_example_table_covers_the_folder() {
     let mut on_disk: Vec<String> = std::fs::read_dir(crate::support::root().join("examples"))
         .expect("examples/")
         .flatten()
-        .filter_map(|e| e.file_name().to_str().and_then(|n| n.strip_suffix(".asm")).map(str::to_string))
+        .filter_map(|e| {
+            e.file_name()
+                .to_str()
+                .and_then(|n| n.strip_suffix(".asm"))
+                .map(str::to_string)
+        })
         .collect();
     on_disk.sort();
     let mut listed: Vec<String> = EXAMPLES.iter().map(|e| e.0.to_string()).collect();
     listed.sort();
-    assert_eq!(on_disk, listed, "every example has a row here (and in examples/README.md)");
-    let readme = std::fs::read_to_string(crate::support::root().join("examples/README.md")).expect("README");
+    assert_eq!(
+        on_disk, listed,
+        "every example has a row here (and in examples/README.md)"
+    );
+    let readme =
+        std::fs::read_to_string(crate::support::root().join("examples/README.md")).expect("README");
     for name in listed {
-        assert!(readme.contains(&format!("`{name}.asm`")), "examples/README.md lists {name}.asm");
+        assert!(
+            readme.contains(&format!("`{name}.asm`")),
+            "examples/README.md lists {name}.asm"
+        );
     }
 }
 
@@ -39,9 +55,15 @@ fn every_example_plans_as_declared() {
         let out = asmplan(&["plan", &file]);
         let all = format!("{}{}", stdout(&out), stderr(&out));
         assert_eq!(code(&out), exit, "{name}: exit code\n{all}");
-        assert!(all.contains(expect), "{name}: expected `{expect}` in\n{all}");
+        assert!(
+            all.contains(expect),
+            "{name}: expected `{expect}` in\n{all}"
+        );
         if exit == 3 {
-            assert!(all.contains("no plan"), "{name}: says there is no plan\n{all}");
+            assert!(
+                all.contains("no plan"),
+                "{name}: says there is no plan\n{all}"
+            );
         }
     }
 }
@@ -52,11 +74,23 @@ fn every_solvable_example_lowers_and_passes_the_recording_robot() {
     std::fs::create_dir_all(&dir).expect("temp dir");
     for &(name, exit, _) in EXAMPLES.iter().filter(|e| e.1 == 0) {
         let script = dir.join(format!("{name}.rhai"));
-        let out = asmplan(&["lower", &format!("examples/{name}.asm"), "-o", script.to_str().expect("utf-8"), "--force"]);
+        let out = asmplan(&[
+            "lower",
+            &format!("examples/{name}.asm"),
+            "-o",
+            script.to_str().expect("utf-8"),
+            "--force",
+        ]);
         assert_eq!(code(&out), exit, "{name}: lower\n{}", stderr(&out));
         let text = std::fs::read_to_string(&script).expect("script written");
         assert!(text.contains("begin_step"), "{name}: the script has steps");
         let out = asmplan(&["exec", script.to_str().expect("utf-8"), "--dry-run"]);
-        assert_eq!(code(&out), 0, "{name}: dry run\n{}{}", stdout(&out), stderr(&out));
+        assert_eq!(
+            code(&out),
+            0,
+            "{name}: dry run\n{}{}",
+            stdout(&out),
+            stderr(&out)
+        );
     }
 }

@@ -12,7 +12,8 @@ fn a_short_session_in_a_pseudo_terminal() {
         .env("NO_COLOR", "1")
         .env("XDG_STATE_HOME", &history)
         .env("TERM", "dumb");
-    let mut p = rexpect::session::spawn_command(cmd, Some(20_000)).expect("spawn the repl in a pty");
+    let mut p =
+        rexpect::session::spawn_command(cmd, Some(20_000)).expect("spawn the repl in a pty");
     p.exp_string("loaded").expect("the file loads");
     p.exp_string("asm> ").expect("a prompt");
     p.send_line(":plan").expect("type");
@@ -23,8 +24,10 @@ fn a_short_session_in_a_pseudo_terminal() {
     p.exp_string("asm> ").expect("a prompt again");
     // A multi-line input: the editor keeps reading while a brace is open.
     p.send_line("domain d { type t; pred p(t);").expect("type");
-    p.send_line("action A(x: t) { eff p(x); } } problem q: d { objects { a: t; } goal { p(a); } }").expect("type");
-    p.exp_string("problem `q` of domain `d` is now loaded").expect("two lines read as one input");
+    p.send_line("action A(x: t) { eff p(x); } } problem q: d { objects { a: t; } goal { p(a); } }")
+        .expect("type");
+    p.exp_string("problem `q` of domain `d` is now loaded")
+        .expect("two lines read as one input");
     p.exp_string("asm> ").expect("a prompt again");
     p.send_control('d').expect("Ctrl-D");
     p.exp_eof().expect("the repl leaves on Ctrl-D");
