@@ -214,7 +214,7 @@ fn run_script(
     // In scene mode only a wrong declaration fails; any other error ends the scene, and the
     // run reports it where it happens.
     if let Err(e) = outcome
-        && !(is_scene && !state.scene_bad)
+        && (!is_scene || state.scene_bad)
     {
         return Err(from_eval(
             &e,
