@@ -41,13 +41,20 @@ pub fn wrapper(fn_name: &str, action: &Action, body: &str) -> String {
 }
 
 fn check_block(action: &Action, body: &DoBlock) -> Vec<Diagnostic> {
-    let engine = engine::sandboxed(&Limits::default());
+    // Two passes: without strict variables for syntax and calls (so every bad call is found),
+    // then with them for the first unknown variable (Rhai stops at it).
+    let mut engine = engine::sandboxed(&Limits::default());
+    engine.set_strict_variables(false);
     let script = wrapper("do_block", action, &body.text);
     let ast = match engine.compile(&script) {
         Ok(ast) => ast,
         Err(e) => return vec![parse_diagnostic(action, body, &e)],
     };
     let mut out = Vec::new();
+    engine.set_strict_variables(true);
+    if let Err(e) = engine.compile(&script) {
+        out.push(parse_diagnostic(action, body, &e));
+    }
     ast.walk(&mut |path: &[ASTNode]| {
         let call = match path.last() {
             Some(ASTNode::Expr(Expr::FnCall(call, pos))) if !call.is_operator_call() => {
@@ -205,7 +212,13 @@ fn parse_diagnostic(action: &Action, body: &DoBlock, e: &rhai::ParseError) -> Di
                 action.name_span,
                 format!("`{}` has parameters {}", action.name, params.join(", ")),
             );
-            d = match lang::suggest::closest(v, params.iter().copied()) {
+            // One- and two-letter names are all "close" to each other: no guess for those.
+            let guess = if v.chars().count() > 2 {
+                lang::suggest::closest(v, params.iter().copied())
+            } else {
+                None
+            };
+            d = match guess {
                 Some(p) => d.with_hint(format!("did you mean `{p}`?")),
                 None => d.with_hint("a `do` block sees only its action's parameters; name other objects with object(\"name\")"),
             };

@@ -96,13 +96,19 @@ fn only_parameters_are_variables() {
     assert_eq!(d.len(), 1, "{d:?}");
     assert_eq!(d[0].code, "E0504");
     assert_eq!(spanned(&src, &d[0]), "tt");
-    assert!(
-        d[0].hint
-            .as_deref()
-            .unwrap_or("")
-            .contains("did you mean `t`"),
-        "{:?}",
-        d[0].hint
+    let (_, d) = check_body(" weld(r, t, q); ");
+    assert_eq!(
+        d[0].hint.as_deref(),
+        Some(
+            "a `do` block sees only its action's parameters; name other objects with object(\"name\")"
+        )
+    );
+    let (_, d) = check_body(" wled(r, t, q); weld(r); ");
+    let codes: Vec<&str> = d.iter().map(|d| d.code).collect();
+    assert_eq!(
+        codes,
+        vec!["E0504", "E0502", "E0503"],
+        "calls are checked past an unknown variable"
     );
     let (_, d) = check_body(" let x = 2.0; offset_x(t, x); ");
     assert!(d.is_empty(), "locals are fine: {d:?}");
