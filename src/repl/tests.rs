@@ -66,7 +66,7 @@ fn frame_transcript_plan_step_break_explain_repair_run() {
         r.text
     );
     let r = s.eval_line(":run");
-    assert!(r.text.contains("verified"), "{}", r.text);
+    assert!(r.text.contains("all joints verified"), "{}", r.text);
 }
 
 #[test]

@@ -124,10 +124,17 @@ impl Session {
             Ok(p) => p,
             Err(r) => return r,
         };
-        Reply::say(format!(
-            "the physics sandbox is not in this build yet; the script has {} lines",
-            lowered.script.lines().count()
-        ))
+        match sim::run(&lowered.script, &lowered.scene, sim::SimConfig::default()) {
+            Ok(report) => {
+                let verdict = if report.all_verified() {
+                    "all joints verified"
+                } else {
+                    "execution did not verify every joint"
+                };
+                Reply::say(format!("{}\n{verdict}", report.human().trim_end()))
+            }
+            Err(e) => Reply::say(format!("error: {e}")),
+        }
     }
 
     pub(super) fn rhai(&mut self, expr: &str) -> Reply {
@@ -159,7 +166,7 @@ impl Session {
             .render()
             .lines()
             .skip(before)
-            .map(str::to_string)
+            .map(|l| l.strip_prefix("step - ").unwrap_or(l).to_string())
             .collect();
         match result {
             Ok(_) if calls.is_empty() => Reply::say("ok"),
