@@ -1,0 +1,130 @@
+//! Property tests on random tiny tasks (≤ 6 facts, ≤ 8 operators) against the brute-force
+//! references in `planner::bfs`: solvable iff solvable, Graphplan's step count is the minimal
+//! makespan, every plan validates, the same input gives the same plan. Fixed seed.
+
+mod support;
+
+use planner::bfs::{self, Reference};
+use planner::{Engine, Options, Outcome, Task};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngSeed};
+use std::time::Duration;
+use support::TaskBuilder;
+
+#[derive(Clone, Debug)]
+struct OpSpec {
+    pre: Vec<u32>,
+    add: Vec<u32>,
+    del: Vec<u32>,
+    res: Vec<u32>,
+}
+
+fn op_spec(n: u32) -> impl Strategy<Value = OpSpec> {
+    (
+        prop::collection::vec(0..n, 0..=2),
+        prop::collection::vec(0..n, 1..=2),
+        prop::collection::vec(0..n, 0..=2),
+        prop::collection::vec(0..2u32, 0..=1),
+    )
+        .prop_map(|(pre, add, del, res)| OpSpec { pre, add, del, res })
+}
+
+fn task() -> impl Strategy<Value = Task> {
+    (2..=6u32)
+        .prop_flat_map(|n| {
+            (
+                Just(n),
+                prop::collection::vec(op_spec(n), 1..=8),
+                prop::collection::vec(0..n, 0..=3),
+                prop::collection::vec(0..n, 1..=3),
+            )
+        })
+        .prop_map(|(n, ops, init, goal)| {
+            let mut b = TaskBuilder::new(n as usize);
+            let mut init = init;
+            init.sort();
+            init.dedup();
+            let mut goal = goal;
+            goal.sort();
+            goal.dedup();
+            b = b.init(&init).goal(&goal);
+            for o in ops {
+                b = b.op(&o.pre, &o.add, &o.del, &o.res);
+            }
+            b.build()
+        })
+}
+
+fn config() -> Config {
+    Config {
+        cases: 400,
+        rng_seed: RngSeed::Fixed(0x5eed_a5a1),
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+fn opts(engine: Engine) -> Options {
+    Options {
+        engine,
+        timeout: Some(Duration::from_secs(20)),
+        ..Options::default()
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn graphplan_agrees_with_brute_force(task in task()) {
+        let seq = bfs::sequential(&task, 100_000);
+        let par = bfs::parallel(&task, 100_000);
+        let out = planner::solve(&task, &opts(Engine::Graphplan));
+        match (&seq, &par, &out) {
+            (Reference::Plan(s), Reference::Plan(p), Outcome::Solved { plan, optimal, .. }) => {
+                prop_assert!(planner::validate(&task, plan).is_ok());
+                prop_assert!(*optimal);
+                prop_assert_eq!(plan.steps.len(), p.steps.len(), "makespan");
+                prop_assert!(plan.steps.len() <= s.steps.len());
+                prop_assert!(planner::validate(&task, p).is_ok());
+            }
+            (Reference::NoPlan { .. }, Reference::NoPlan { .. }, Outcome::Unsolvable { .. }) => {}
+            _ => prop_assert!(false, "disagree: bfs {:?} / graphplan {:?}", seq, out),
+        }
+    }
+
+    #[test]
+    fn ff_agrees_on_solvability_and_validates(task in task()) {
+        let seq = bfs::sequential(&task, 100_000);
+        let out = planner::solve(&task, &opts(Engine::Ff));
+        match (&seq, &out) {
+            (Reference::Plan(_), Outcome::Solved { plan, optimal, .. }) => {
+                prop_assert!(planner::validate(&task, plan).is_ok());
+                prop_assert!(!*optimal || plan.steps.is_empty());
+            }
+            (Reference::NoPlan { .. }, Outcome::Unsolvable { .. }) => {}
+            _ => prop_assert!(false, "disagree: bfs {:?} / ff {:?}", seq, out),
+        }
+    }
+
+    #[test]
+    fn auto_is_deterministic(task in task()) {
+        let a = planner::solve(&task, &opts(Engine::Auto));
+        let b = planner::solve(&task, &opts(Engine::Auto));
+        prop_assert_eq!(a.plan(), b.plan());
+        prop_assert_eq!(
+            std::mem::discriminant(&a),
+            std::mem::discriminant(&b)
+        );
+    }
+
+    #[test]
+    fn packing_keeps_plans_valid(task in task()) {
+        if let Reference::Plan(s) = bfs::sequential(&task, 100_000) {
+            let packed = planner::pack::pack(&task, &s.linearize());
+            prop_assert!(planner::validate(&task, &packed).is_ok());
+            prop_assert!(packed.steps.len() <= s.steps.len());
+            prop_assert_eq!(packed.n_actions(), s.n_actions());
+        }
+    }
+}
