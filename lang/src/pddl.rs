@@ -15,7 +15,7 @@ mod requirements;
 mod sexp;
 mod write;
 
-pub use write::write;
+pub use write::{Names, write};
 
 use crate::diagnostic::{Diagnostic, has_errors};
 use crate::model::{Problem, Program};

@@ -105,14 +105,22 @@ fn logistics_keeps_the_arity_of_in_with_a_repeated_variable() {
 
 #[test]
 fn either_types_become_a_common_parent() {
-    let dir = corpus_dir().join("ferry");
-    let d = std::fs::read_to_string(dir.join("domain.pddl")).expect("domain");
-    let p = std::fs::read_to_string(dir.join("prob02.pddl")).expect("problem");
-    let program = read_ok(&d, &p);
+    let program = read_ok(
+        "(define (domain d) (:requirements :strips :typing)
+           (:types car - vehicle vehicle port - thing location)
+           (:predicates (docked ?x - (either port location)) (near ?x - (either location port)))
+           (:action dock :parameters (?p - port) :effect (docked ?p)))",
+        "(define (problem t) (:domain d) (:objects c - car p - port l - location) (:init) (:goal (docked p)))",
+    );
     let dom = &program.domain;
     let docked = dom.pred(dom.pred_named("docked").expect("docked"));
     let either = docked.params[0];
     assert_eq!(dom.ty(either).name, "(either port location)");
+    let near = dom.pred(dom.pred_named("near").expect("near"));
+    assert_eq!(
+        near.params[0], either,
+        "one synthetic type per set of members"
+    );
     for member in ["port", "location"] {
         let m = dom.type_named(member).expect("member");
         assert!(
@@ -124,6 +132,29 @@ fn either_types_become_a_common_parent() {
     assert!(!dom.is_subtype(car, either));
     let thing = dom.type_named("thing").expect("thing");
     assert!(dom.is_subtype(car, thing));
+    let (d, p) = pddl::write(&program);
+    assert!(d.contains("(docked ?x - (either port location))"), "{d}");
+    for decl in [
+        "car - vehicle",
+        "vehicle - thing",
+        "port - thing",
+        "location - object",
+        "thing - object",
+    ] {
+        assert!(
+            d.lines().any(|l| l
+                .trim()
+                .trim_start_matches("(:types ")
+                .trim_end_matches(')')
+                == decl),
+            "{decl}: {d}"
+        );
+    }
+    assert!(
+        !d.contains("either port location) -"),
+        "the synthetic type is not declared: {d}"
+    );
+    assert_eq!(dump(&read_ok(&d, &p)), dump(&program));
 }
 
 #[test]
@@ -185,7 +216,7 @@ fn adl_says_what_is_unsupported_and_where() {
   (:action a :parameters (?x)
     :precondition (or (p ?x) (q ?x))
     :effect (forall (?y) (when (p ?y) (q ?y)))))",
-        TINY_PROBLEM.replace("(:domain d)", "(:domain d)").as_str(),
+        TINY_PROBLEM,
     );
     assert_eq!(
         out,
@@ -566,5 +597,20 @@ fn a_metric_without_costs_is_ignored_with_a_warning() {
     assert_eq!(
         out,
         "W0405 p1:74 `:metric` is ignored: asmplan looks for plans with few steps"
+    );
+}
+
+#[test]
+fn plan_lines_use_the_written_names() {
+    let mut program = read_ok(TINY_DOMAIN, TINY_PROBLEM);
+    program.domain.actions[0].name = "PickAndPlace".to_string();
+    program.problem.objects[0].name = "Tray".to_string();
+    let names = pddl::Names::new(&program);
+    let line = names.plan_line(lang::model::ActionId(0), &[lang::model::ObjectId(0)]);
+    assert_eq!(line, "(pickandplace tray)");
+    let (d, p) = pddl::write(&program);
+    assert!(
+        d.contains("(:action pickandplace") && p.contains("(:objects tray)"),
+        "{d}{p}"
     );
 }

@@ -4,7 +4,7 @@
 //! ignore (sequential plans need no encoding of them) and `pddl::read` turns back into `uses`.
 //! `do` blocks and object attributes have no PDDL meaning and are not written.
 
-use crate::model::{Condition, Literal, Program, Term, TypeId};
+use crate::model::{ActionId, Condition, Literal, ObjectId, Program, Term, TypeId};
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 
@@ -34,8 +34,9 @@ const RESERVED: &[&str] = &[
     "preference",
 ];
 
-/// PDDL names for every model name, unique within each kind.
-struct Names {
+/// PDDL names for every model name, unique within each kind: the names `write` uses, so that
+/// a plan written with them (`plan_line`) matches the exported domain and problem.
+pub struct Names {
     types: Vec<String>,
     preds: Vec<String>,
     actions: Vec<String>,
@@ -43,7 +44,28 @@ struct Names {
 }
 
 impl Names {
-    fn new(p: &Program) -> Names {
+    /// The PDDL name of an action (as `write` writes it).
+    pub fn action(&self, id: ActionId) -> &str {
+        self.actions.get(id.idx()).map_or("", String::as_str)
+    }
+
+    /// The PDDL name of an object (as `write` writes it).
+    pub fn object(&self, id: ObjectId) -> &str {
+        self.objects.get(id.idx()).map_or("", String::as_str)
+    }
+
+    /// One step of a plan in IPC format: `(action arg …)`, with the names `write` uses.
+    pub fn plan_line(&self, action: ActionId, args: &[ObjectId]) -> String {
+        let mut line = format!("({}", self.action(action));
+        for &a in args {
+            line.push(' ');
+            line.push_str(self.object(a));
+        }
+        line.push(')');
+        line
+    }
+
+    pub fn new(p: &Program) -> Names {
         let d = &p.domain;
         let mut types = Vec::new();
         let mut taken = BTreeSet::new();

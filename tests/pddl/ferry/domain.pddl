@@ -1,6 +1,7 @@
 ; Ferry, written for asmplan's corpus from the published rules of the classic ferry domain:
 ; one ferry carries one car at a time between locations. This version uses a type hierarchy,
-; `either`, `:equality` and `:negative-preconditions` so that the corpus exercises them.
+; `:equality` and `:negative-preconditions` so that the corpus exercises them (`either` is
+; tested in lang/tests/pddl.rs: pddl-pyvalidator cannot read it).
 (define (domain ferry)
   (:requirements :strips :typing :equality :negative-preconditions)
   (:types car - vehicle
@@ -9,8 +10,7 @@
   (:predicates (at ?c - car ?l - location)
                (at-ferry ?l - location)
                (on ?c - car)
-               (empty-ferry)
-               (docked ?x - (either port location)))
+               (empty-ferry))
   (:action sail
     :parameters (?from ?to - location)
     :precondition (and (at-ferry ?from) (not (= ?from ?to)))
