@@ -614,3 +614,18 @@ fn plan_lines_use_the_written_names() {
         "{d}{p}"
     );
 }
+
+#[test]
+fn deep_nesting_is_an_error_not_a_stack_overflow() {
+    let deep = format!(
+        "(define (domain d) (:predicates (p)) (:action a :precondition {}(p){} :effect (p)))",
+        "(and ".repeat(100_000),
+        ")".repeat(100_000)
+    );
+    let out = check_diagnostics(&deep, TINY_PROBLEM);
+    assert!(
+        out.contains("E0404 d1:") && out.contains("parentheses nested deeper than 200"),
+        "{}",
+        &out[..out.len().min(400)]
+    );
+}

@@ -78,6 +78,9 @@ pub const SECTIONS: &[&str] = &[
     ":situation",
 ];
 
+/// Deeper nesting is refused (the readers recurse over lists).
+const MAX_DEPTH: usize = 200;
+
 struct Frame {
     open: Span,
     items: Vec<Sexp>,
@@ -112,6 +115,23 @@ pub fn parse(toks: &[(Tok, Span)], eof: Span, diags: &mut Vec<Diagnostic>) -> Ve
                     while stack.len() > depth {
                         close(&mut stack, &mut top, *span);
                     }
+                }
+                if stack.len() >= MAX_DEPTH {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0404",
+                            format!("parentheses nested deeper than {MAX_DEPTH}"),
+                            *span,
+                        )
+                        .with_label("too deep")
+                        .with_hint(
+                            "PDDL files nest a few levels; the rest of the file is not read",
+                        ),
+                    );
+                    while !stack.is_empty() {
+                        close(&mut stack, &mut top, *span);
+                    }
+                    return top;
                 }
                 stack.push(Frame {
                     open: *span,

@@ -49,6 +49,14 @@ impl Names {
         self.actions.get(id.idx()).map_or("", String::as_str)
     }
 
+    fn pred(&self, id: crate::model::PredId) -> &str {
+        self.preds.get(id.idx()).map_or("", String::as_str)
+    }
+
+    fn ty(&self, id: TypeId) -> &str {
+        self.types.get(id.idx()).map_or("object", String::as_str)
+    }
+
     /// The PDDL name of an object (as `write` writes it).
     pub fn object(&self, id: ObjectId) -> &str {
         self.objects.get(id.idx()).map_or("", String::as_str)
@@ -135,7 +143,7 @@ fn type_ref(p: &Program, n: &Names, t: TypeId) -> String {
             .unwrap_or_else(|| "object".to_string());
     }
     let members: Vec<String> = (0..p.domain.types.len())
-        .filter(|&i| p.domain.types[i].parents.contains(&t))
+        .filter(|&i| p.domain.ty(TypeId(i as u32)).parents.contains(&t))
         .map(|i| type_ref(p, n, TypeId(i as u32)))
         .collect();
     match members.as_slice() {
@@ -245,7 +253,11 @@ fn domain(p: &Program, n: &Names) -> String {
                 real
             };
             for parent in real {
-                decls.push(format!("{} - {}", n.types[i], type_ref(p, n, parent)));
+                decls.push(format!(
+                    "{} - {}",
+                    n.ty(TypeId(i as u32)),
+                    type_ref(p, n, parent)
+                ));
             }
         }
         let _ = writeln!(out, "  (:types {})", decls.join("\n          "));
@@ -257,7 +269,8 @@ fn domain(p: &Program, n: &Names) -> String {
     let mut preds = Vec::new();
     for (i, pr) in d.preds.iter().enumerate() {
         let distinct: BTreeSet<&str> = pr.param_names.iter().map(String::as_str).collect();
-        let keep = distinct.len() == pr.param_names.len()
+        let keep = distinct.len() == pr.params.len()
+            && pr.param_names.len() == pr.params.len()
             && pr.param_names.iter().all(|v| {
                 v.len() > 1
                     && v.starts_with('?')
@@ -278,13 +291,17 @@ fn domain(p: &Program, n: &Names) -> String {
                 typed_var(p, n, &var, t)
             })
             .collect();
-        preds.push(format!("({}{})", n.preds[i], prefix_space(&args.join(" "))));
+        preds.push(format!(
+            "({}{})",
+            n.pred(crate::model::PredId(i as u32)),
+            prefix_space(&args.join(" "))
+        ));
     }
     let _ = writeln!(out, "  (:predicates {})", preds.join("\n               "));
     for (i, a) in d.actions.iter().enumerate() {
         let vars = unique_all(a.params.iter().map(|q| q.name.as_str()));
         let vars: Vec<String> = vars.into_iter().map(|v| format!("?{v}")).collect();
-        let _ = writeln!(out, "  (:action {}", n.actions[i]);
+        let _ = writeln!(out, "  (:action {}", n.action(ActionId(i as u32)));
         let params: Vec<String> = a
             .params
             .iter()
@@ -348,11 +365,7 @@ fn term(n: &Names, vars: &[String], t: &Term) -> String {
 fn literal(p: &Program, n: &Names, vars: &[String], l: &Literal) -> String {
     let args: Vec<String> = l.atom.args.iter().map(|t| term(n, vars, t)).collect();
     let _ = p;
-    let atom = format!(
-        "({}{})",
-        n.preds[l.atom.pred.idx()],
-        prefix_space(&args.join(" "))
-    );
+    let atom = format!("({}{})", n.pred(l.atom.pred), prefix_space(&args.join(" ")));
     if l.positive {
         atom
     } else {
@@ -394,11 +407,7 @@ fn problem(p: &Program, n: &Names) -> String {
                 .filter_map(|o| n.objects.get(o.idx()))
                 .map(String::as_str)
                 .collect();
-            format!(
-                "({}{})",
-                n.preds[a.pred.idx()],
-                prefix_space(&args.join(" "))
-            )
+            format!("({}{})", n.pred(a.pred), prefix_space(&args.join(" ")))
         })
         .collect();
     let _ = writeln!(out, "  (:init {})", init.join("\n         "));
@@ -413,11 +422,7 @@ fn problem(p: &Program, n: &Names) -> String {
                 .filter_map(|o| n.objects.get(o.idx()))
                 .map(String::as_str)
                 .collect();
-            let atom = format!(
-                "({}{})",
-                n.preds[g.atom.pred.idx()],
-                prefix_space(&args.join(" "))
-            );
+            let atom = format!("({}{})", n.pred(g.atom.pred), prefix_space(&args.join(" ")));
             if g.positive {
                 atom
             } else {
