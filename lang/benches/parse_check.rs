@@ -10,13 +10,48 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use lang::{AttrRule, AttrShape, Prelude, SourceDb};
 
 const WELDING_ATTRS: &[AttrRule] = &[
-    AttrRule { ty: "robot", name: "base", shape: AttrShape::List(2), doc: "" },
-    AttrRule { ty: "robot", name: "reach", shape: AttrShape::Number, doc: "" },
-    AttrRule { ty: "container", name: "at", shape: AttrShape::List(2), doc: "" },
-    AttrRule { ty: "fastener", name: "at", shape: AttrShape::List(2), doc: "" },
-    AttrRule { ty: "fastener", name: "angle", shape: AttrShape::Number, doc: "" },
-    AttrRule { ty: "tube", name: "length", shape: AttrShape::Number, doc: "" },
-    AttrRule { ty: "tube", name: "diameter", shape: AttrShape::Number, doc: "" },
+    AttrRule {
+        ty: "robot",
+        name: "base",
+        shape: AttrShape::List(2),
+        doc: "",
+    },
+    AttrRule {
+        ty: "robot",
+        name: "reach",
+        shape: AttrShape::Number,
+        doc: "",
+    },
+    AttrRule {
+        ty: "container",
+        name: "at",
+        shape: AttrShape::List(2),
+        doc: "",
+    },
+    AttrRule {
+        ty: "fastener",
+        name: "at",
+        shape: AttrShape::List(2),
+        doc: "",
+    },
+    AttrRule {
+        ty: "fastener",
+        name: "angle",
+        shape: AttrShape::Number,
+        doc: "",
+    },
+    AttrRule {
+        ty: "tube",
+        name: "length",
+        shape: AttrShape::Number,
+        doc: "",
+    },
+    AttrRule {
+        ty: "tube",
+        name: "diameter",
+        shape: AttrShape::Number,
+        doc: "",
+    },
 ];
 
 const WELDING: Prelude = Prelude {
@@ -35,10 +70,8 @@ fn frames_source() -> String {
         .arg(&dir)
         .output()
         .is_ok_and(|o| o.status.success());
-    if generated {
-        if let Ok(text) = std::fs::read_to_string(dir.join("frames-2500.asm")) {
-            return text;
-        }
+    if generated && let Ok(text) = std::fs::read_to_string(dir.join("frames-2500.asm")) {
+        return text;
     }
     eprintln!("genframes.py unavailable: using the built-in port");
     frames_port(2500)
@@ -52,12 +85,23 @@ fn frames_port(k: usize) -> String {
     ];
     let mut init = vec!["        reach(arm0, tray0);".to_string()];
     let mut goal = Vec::new();
-    let sides = [("b", -12.5, -150.0, 0), ("r", 150.0, -12.5, 90), ("t", 12.5, 150.0, 0), ("l", -150.0, 12.5, 90)];
+    let sides = [
+        ("b", -12.5, -150.0, 0),
+        ("r", 150.0, -12.5, 90),
+        ("t", 12.5, 150.0, 0),
+        ("l", -150.0, 12.5, 90),
+    ];
     for i in 0..k {
         let cx = (i * 400) as f64;
         for (s, dx, dy, angle) in sides {
-            objects.push(format!("        f{i}{s}: fastener {{ at: [{}, {}], angle: {angle} }};", cx + dx, dy));
-            objects.push(format!("        t{i}{s}: tube {{ length: 300, diameter: 25 }};"));
+            objects.push(format!(
+                "        f{i}{s}: fastener {{ at: [{}, {}], angle: {angle} }};",
+                cx + dx,
+                dy
+            ));
+            objects.push(format!(
+                "        t{i}{s}: tube {{ length: 300, diameter: 25 }};"
+            ));
             init.push(format!("        in(t{i}{s}, tray0);"));
             init.push(format!("        empty(f{i}{s});"));
             init.push(format!("        reach(arm0, f{i}{s});"));

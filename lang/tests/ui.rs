@@ -25,28 +25,92 @@ const CELL: &str = "domain cell {
 ";
 
 const CELL_ATTRS: &[AttrRule] = &[
-    AttrRule { ty: "robot", name: "base", shape: AttrShape::List(2), doc: "where the robot stands, [x, y] mm" },
-    AttrRule { ty: "robot", name: "reach", shape: AttrShape::Number, doc: "how far it reaches, mm" },
-    AttrRule { ty: "place", name: "at", shape: AttrShape::List(2), doc: "centre of the place, [x, y] mm" },
-    AttrRule { ty: "slot", name: "angle", shape: AttrShape::Number, doc: "direction of the slot, degrees" },
-    AttrRule { ty: "part", name: "length", shape: AttrShape::Number, doc: "the part's length, mm" },
+    AttrRule {
+        ty: "robot",
+        name: "base",
+        shape: AttrShape::List(2),
+        doc: "where the robot stands, [x, y] mm",
+    },
+    AttrRule {
+        ty: "robot",
+        name: "reach",
+        shape: AttrShape::Number,
+        doc: "how far it reaches, mm",
+    },
+    AttrRule {
+        ty: "place",
+        name: "at",
+        shape: AttrShape::List(2),
+        doc: "centre of the place, [x, y] mm",
+    },
+    AttrRule {
+        ty: "slot",
+        name: "angle",
+        shape: AttrShape::Number,
+        doc: "direction of the slot, degrees",
+    },
+    AttrRule {
+        ty: "part",
+        name: "length",
+        shape: AttrShape::Number,
+        doc: "the part's length, mm",
+    },
 ];
 
 /// The std::welding prelude as stdlib ships it (its attribute table mirrored here, since
 /// lang cannot depend on stdlib).
 const WELDING_ATTRS: &[AttrRule] = &[
-    AttrRule { ty: "robot", name: "base", shape: AttrShape::List(2), doc: "where the arm stands on the floor plan, [x, y] mm" },
-    AttrRule { ty: "robot", name: "reach", shape: AttrShape::Number, doc: "how far the arm reaches from its base, mm" },
-    AttrRule { ty: "container", name: "at", shape: AttrShape::List(2), doc: "centre of the container on the table, [x, y] mm" },
-    AttrRule { ty: "fastener", name: "at", shape: AttrShape::List(2), doc: "centre of the clamp, [x, y] mm" },
-    AttrRule { ty: "fastener", name: "angle", shape: AttrShape::Number, doc: "direction of the tube it holds, degrees from the x axis" },
-    AttrRule { ty: "tube", name: "length", shape: AttrShape::Number, doc: "the tube's length, mm" },
-    AttrRule { ty: "tube", name: "diameter", shape: AttrShape::Number, doc: "the tube's outer diameter, mm" },
+    AttrRule {
+        ty: "robot",
+        name: "base",
+        shape: AttrShape::List(2),
+        doc: "where the arm stands on the floor plan, [x, y] mm",
+    },
+    AttrRule {
+        ty: "robot",
+        name: "reach",
+        shape: AttrShape::Number,
+        doc: "how far the arm reaches from its base, mm",
+    },
+    AttrRule {
+        ty: "container",
+        name: "at",
+        shape: AttrShape::List(2),
+        doc: "centre of the container on the table, [x, y] mm",
+    },
+    AttrRule {
+        ty: "fastener",
+        name: "at",
+        shape: AttrShape::List(2),
+        doc: "centre of the clamp, [x, y] mm",
+    },
+    AttrRule {
+        ty: "fastener",
+        name: "angle",
+        shape: AttrShape::Number,
+        doc: "direction of the tube it holds, degrees from the x axis",
+    },
+    AttrRule {
+        ty: "tube",
+        name: "length",
+        shape: AttrShape::Number,
+        doc: "the tube's length, mm",
+    },
+    AttrRule {
+        ty: "tube",
+        name: "diameter",
+        shape: AttrShape::Number,
+        doc: "the tube's outer diameter, mm",
+    },
 ];
 
 fn preludes() -> [Prelude; 2] {
     [
-        Prelude { path: "test::cell", text: CELL, attrs: CELL_ATTRS },
+        Prelude {
+            path: "test::cell",
+            text: CELL,
+            attrs: CELL_ATTRS,
+        },
         Prelude {
             path: "std::welding",
             text: include_str!("../../stdlib/src/prelude/welding.asm"),
@@ -63,13 +127,19 @@ fn main() {
         for path in asm_files(&root.join("tests/ui").join(kind)) {
             let name = format!("ui::{kind}::{}", stem(&path));
             let shown = format!("{kind}/{}.asm", stem(&path));
-            trials.push(Trial::test(name, move || fixture(&path, &shown, kind == "ok")));
+            trials.push(Trial::test(name, move || {
+                fixture(&path, &shown, kind == "ok")
+            }));
         }
     }
     for path in asm_files(&root.join("../examples")) {
         let name = format!("examples::{}", stem(&path));
         trials.push(Trial::test(name, move || example(&path)));
     }
+    trials.push(Trial::test(
+        "tidy::every_code_has_a_fixture_and_a_doc_line",
+        move || codes_covered(root),
+    ));
     libtest_mimic::run(&args, trials).exit();
 }
 
@@ -87,11 +157,16 @@ fn asm_files(dir: &Path) -> Vec<PathBuf> {
 }
 
 fn stem(path: &Path) -> String {
-    path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+    path.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
 
 fn trim_lines(text: &str) -> String {
-    let mut out: String = text.lines().map(|l| format!("{}\n", l.trim_end())).collect();
+    let mut out: String = text
+        .lines()
+        .map(|l| format!("{}\n", l.trim_end()))
+        .collect();
     while out.ends_with("\n\n") {
         out.pop();
     }
@@ -108,7 +183,11 @@ fn fixture(path: &Path, shown: &str, expect_ok: bool) -> Result<(), Failed> {
         return Err("`program` must be Some exactly when there are no errors".into());
     }
     if expect_ok && has_errors {
-        return Err(format!("expected no errors, got:\n{}", lang::render_text(&db, &compiled.diagnostics, false)).into());
+        return Err(format!(
+            "expected no errors, got:\n{}",
+            lang::render_text(&db, &compiled.diagnostics, false)
+        )
+        .into());
     }
     if !expect_ok && !has_errors {
         return Err("expected at least one error, got none".into());
@@ -139,4 +218,66 @@ fn example(path: &Path) -> Result<(), Failed> {
         return Err(lang::render_text(&db, &compiled.diagnostics, false).into());
     }
     Ok(())
+}
+
+/// The diagnostic codes the front end (not the PDDL reader) can emit, from its sources.
+fn codes_in_sources(dir: &Path, codes: &mut Vec<String>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for path in entries.filter_map(|e| e.ok().map(|e| e.path())) {
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        if name.starts_with("pddl") {
+            continue;
+        }
+        if path.is_dir() {
+            codes_in_sources(&path, codes);
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        for (at, _) in text.match_indices('"') {
+            let code = text.get(at + 1..at + 6).unwrap_or("");
+            let closed = text.get(at + 6..at + 7) == Some("\"");
+            let shaped = code.len() == 5
+                && (code.starts_with("E0") || code.starts_with("W0"))
+                && code[1..].chars().all(|c| c.is_ascii_digit());
+            if closed && shaped && !codes.iter().any(|c| c == code) {
+                codes.push(code.to_string());
+            }
+        }
+    }
+}
+
+fn codes_covered(root: &Path) -> Result<(), Failed> {
+    let mut codes = Vec::new();
+    codes_in_sources(&root.join("src"), &mut codes);
+    codes.sort();
+    if codes.len() < 30 {
+        return Err(format!("found only {} codes in lang/src: {codes:?}", codes.len()).into());
+    }
+    let docs =
+        std::fs::read_to_string(root.join("../docs/diagnostics.md")).map_err(|e| e.to_string())?;
+    let mut rendered = String::new();
+    for kind in ["ok", "err"] {
+        for path in asm_files(&root.join("tests/ui").join(kind)) {
+            rendered += &std::fs::read_to_string(path.with_extension("stderr")).unwrap_or_default();
+        }
+    }
+    let mut missing = Vec::new();
+    for code in &codes {
+        if !docs.contains(&format!("- `{code}`")) {
+            missing.push(format!("{code}: no line in docs/diagnostics.md"));
+        }
+        if !rendered.contains(&format!("[{code}]")) {
+            missing.push(format!("{code}: no fixture shows it"));
+        }
+    }
+    if missing.is_empty() {
+        Ok(())
+    } else {
+        Err(missing.join("\n").into())
+    }
 }
