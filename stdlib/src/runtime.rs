@@ -611,6 +611,14 @@ fn missing_attr(obj: &SceneObject, attr: &str) -> String {
     }
 }
 
+/// Rhai's type names in a signature, as a script writer knows them.
+fn friendly_types(sig: &str) -> String {
+    sig.replace("&str | ImmutableString | String", "string")
+        .replace("i64", "integer")
+        .replace("f64", "number")
+        .replace("stdlib::engine::ObjHandle", "object")
+}
+
 /// A compile error as a runtime error; `import` and `eval` are sandbox errors.
 // Rhai's error enums are `#[non_exhaustive]`: a catch-all arm is required.
 #[allow(clippy::wildcard_enum_match_arm)]
@@ -658,6 +666,18 @@ fn from_eval(e: &EvalAltResult, robot_failed: bool, step: Option<usize>) -> Runt
         EvalAltResult::ErrorDataTooLarge(what, _) => {
             (ErrorKind::Limit, format!("limit reached: {what}"))
         }
+        EvalAltResult::ErrorFunctionNotFound(sig, _)
+            if !sig.starts_with(|c: char| c.is_alphabetic() || c == '_') =>
+        {
+            let (op, types) = sig.split_once(' ').unwrap_or((sig, ""));
+            let types = friendly_types(types);
+            (
+                ErrorKind::Script,
+                format!(
+                    "`{op}` does not apply to {types}; build text with backquotes: `a ${{x}} b`"
+                ),
+            )
+        }
         EvalAltResult::ErrorFunctionNotFound(sig, _) => {
             let name = sig.split(" (").next().unwrap_or(sig).to_string();
             let hint = crate::catalogue::suggest(&name)
@@ -669,7 +689,10 @@ fn from_eval(e: &EvalAltResult, robot_failed: bool, step: Option<usize>) -> Runt
                 ErrorKind::Sandbox
             };
             let what = if kind == ErrorKind::Script {
-                format!("`{name}` was called with arguments it does not take ({sig})")
+                format!(
+                    "`{name}` was called with arguments it does not take {}",
+                    friendly_types(sig.trim_start_matches(name.as_str()).trim())
+                )
             } else {
                 format!(
                     "unknown function `{name}`: {hint}robot programs can call only the robot API \

@@ -187,6 +187,18 @@ fn queries_answer_from_the_scene() {
 }
 
 #[test]
+fn operators_on_the_wrong_types_say_so() {
+    let e = run_err("let s = \"a\" + 1;");
+    assert_eq!(e.kind, ErrorKind::Script);
+    assert!(
+        e.message
+            .starts_with("`+` does not apply to (string, integer)"),
+        "{}",
+        e.message
+    );
+}
+
+#[test]
 fn wrong_argument_types_are_named() {
     let e = run_err(&format!("{CELL_LETS}weld(arm, t1, 3);"));
     assert_eq!(e.kind, ErrorKind::Script);
