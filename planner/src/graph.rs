@@ -252,7 +252,7 @@ impl<'t> Graph<'t> {
         let mut compat: Vec<BitSet> = Vec::with_capacity(self.available.len());
         let mut facts = prev.facts.clone();
         for (k, &o) in self.available.iter().enumerate() {
-            if k % 4096 == 0 {
+            if k.is_multiple_of(4096) {
                 budget.check()?;
             }
             let op = task.op(o);
@@ -286,8 +286,9 @@ impl<'t> Graph<'t> {
                 av_index[o.idx()] = k as u32;
             }
             let mut blocked = vec![u32::MAX; n_av];
+            #[allow(clippy::needless_range_loop)]
             for k1 in 0..n_av {
-                if k1 % 256 == 0 {
+                if k1.is_multiple_of(256) {
                     budget.check()?;
                 }
                 let o1 = self.available[k1];

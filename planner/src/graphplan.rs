@@ -225,7 +225,7 @@ impl Search<'_, '_> {
             return Ok(goals.iter().all(|&g| self.graph.has_fact(g, 0)));
         }
         self.nodes += 1;
-        if self.nodes % 512 == 0 {
+        if self.nodes.is_multiple_of(512) {
             self.budget.check()?;
         }
         let key: Vec<u32> = goals.iter().map(|g| g.0).collect();

@@ -268,7 +268,7 @@ pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, Grou
                         let g = ground_args(&l.atom.args, args);
                         !static_table[l.atom.pred.idx()].contains(&g)
                     }
-                    _ => true,
+                    Condition::Lit(_) | Condition::Eq { .. } => true,
                 });
                 if negs_ok {
                     seen.insert((action_id, args.to_vec()));
@@ -373,6 +373,9 @@ fn sorted_dedup(mut v: Vec<u32>) -> Vec<u32> {
     v
 }
 
+/// An operator over pre-renumbering fact ids: (raw index, pre, add, del).
+type StripsOp = (usize, Vec<u32>, Vec<u32>, Vec<u32>);
+
 /// Complement facts, the STRIPS operators, reachability and relevance pruning, renumbering.
 fn compile(
     program: &Program,
@@ -446,7 +449,7 @@ fn compile(
 
     // STRIPS operators over old ids.
     let neg_of = |a: AtomId| neg_slot.get(&a).map(|s| n_atoms as u32 + s);
-    let mut ops: Vec<(usize, Vec<u32>, Vec<u32>, Vec<u32>)> = Vec::with_capacity(raw.len());
+    let mut ops: Vec<StripsOp> = Vec::with_capacity(raw.len());
     for (ri, op) in raw.iter().enumerate() {
         let mut pre: Vec<u32> = op.pre.clone();
         pre.extend(op.neg_pre.iter().filter_map(|&a| neg_of(a)));

@@ -13,7 +13,7 @@ pub fn pack(task: &Task, seq: &[OpId]) -> Plan {
         let op = task.op(o);
         let mut earliest = 0usize;
         for (j, &prev) in seq[..i].iter().enumerate() {
-            if step_of[j] + 1 <= earliest {
+            if step_of[j] < earliest {
                 continue;
             }
             let p = task.op(prev);

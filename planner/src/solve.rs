@@ -10,9 +10,10 @@ use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 /// Which search answers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Engine {
     /// Graphplan within a budget, then the FF-style engine.
+    #[default]
     Auto,
     Graphplan,
     Ff,
@@ -41,12 +42,6 @@ pub struct Options {
     pub max_memory_mb: Option<usize>,
     /// Set to true from another thread (Ctrl-C) to stop the search.
     pub cancel: Option<Arc<AtomicBool>>,
-}
-
-impl Default for Engine {
-    fn default() -> Engine {
-        Engine::Auto
-    }
 }
 
 /// Which limit stopped the search.
@@ -209,7 +204,7 @@ pub fn solve(task: &Task, opts: &Options) -> Outcome {
                 }
             }
         },
-        other => other,
+        other @ (Outcome::Unsolvable { .. } | Outcome::LimitReached { .. }) => other,
     }
 }
 
@@ -261,7 +256,9 @@ fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> 
             let mut stats = gp.stats().clone();
             ff::run(task, opts, budget, &mut stats)
         }
-        other => other,
+        other @ (Outcome::Solved { .. }
+        | Outcome::Unsolvable { .. }
+        | Outcome::LimitReached { .. }) => other,
     }
 }
 

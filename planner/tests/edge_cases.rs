@@ -2,6 +2,8 @@
 //! no action adds, goals that exclude each other, goals only the memo proves impossible,
 //! resources, limits, cancellation — on tasks built by hand, so each case shows one thing.
 
+#![allow(clippy::wildcard_enum_match_arm)]
+
 mod support;
 
 use planner::{Engine, Limit, Options, Outcome, Why};

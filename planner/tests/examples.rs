@@ -1,5 +1,7 @@
 //! The shipped examples plan as their headers promise (issue 3's "done when").
 
+#![allow(clippy::wildcard_enum_match_arm)]
+
 mod support;
 
 use planner::{Engine, Options, Outcome};

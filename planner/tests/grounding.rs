@@ -2,6 +2,8 @@
 //! that two parameters may bind the same object, negative preconditions compiled to
 //! complement facts, and relevance pruning.
 
+#![allow(clippy::wildcard_enum_match_arm)]
+
 mod support;
 
 use support::compile;

@@ -2,6 +2,8 @@
 //! references in `planner::bfs`: solvable iff solvable, Graphplan's step count is the minimal
 //! makespan, every plan validates, the same input gives the same plan. Fixed seed.
 
+#![allow(clippy::wildcard_enum_match_arm)]
+
 mod support;
 
 use planner::bfs::{self, Reference};
