@@ -111,7 +111,10 @@ impl Reader {
         self.push(Diagnostic::warning(code, message, span))
     }
 
-    fn push(&mut self, d: Diagnostic) -> &mut Diagnostic {
+    fn push(&mut self, mut d: Diagnostic) -> &mut Diagnostic {
+        if d.primary.message.is_empty() {
+            d.primary.message = default_label(d.code).to_string();
+        }
         self.diags.push(d);
         let last = self.diags.len() - 1;
         &mut self.diags[last]
@@ -342,5 +345,27 @@ impl Reader {
                 span: first,
                 message: "first defined here".to_string(),
             });
+    }
+}
+
+/// The text under a diagnostic's span when its reader gave none.
+fn default_label(code: &str) -> &'static str {
+    match code {
+        "E0404" => "not expected here",
+        "E0405" => "unsupported",
+        "E0406" => "unknown requirement",
+        "E0407" => "no such type",
+        "E0408" => "no such predicate",
+        "E0409" => "wrong number of arguments",
+        "E0410" => "not a parameter of this action",
+        "E0411" => "not declared",
+        "E0412" => "defined again here",
+        "E0413" => "type does not fit",
+        "E0415" => "in a cycle",
+        "W0401" => "not supported",
+        "W0402" | "W0405" | "W0406" => "ignored",
+        "W0403" => "another domain",
+        "W0404" => "requirement not declared",
+        _ => "here",
     }
 }
