@@ -48,7 +48,7 @@ pub struct Session {
     lines: usize,
     pub(super) cancel: std::sync::Arc<std::sync::atomic::AtomicBool>,
     /// The robot `:rhai` talks to; it keeps its state between inputs.
-    pub(super) live_robot: Option<stdlib::RecordingRobot>,
+    pub(super) live_robot: Option<super::work::LiveRobot>,
 }
 
 pub const COMMANDS: &[(&str, &str)] = &[

@@ -157,24 +157,57 @@ impl Session {
         let prefix_lines = script.lines().count();
         script.push_str(expr);
         script.push('\n');
-        let robot = self
-            .live_robot
-            .get_or_insert_with(|| stdlib::RecordingRobot::new(&scene));
-        let before = robot.render().lines().count();
-        let result = stdlib::runtime::run(&script, robot, &scene, &stdlib::Limits::default());
-        let calls: Vec<String> = robot
-            .render()
-            .lines()
-            .skip(before)
-            .map(|l| l.strip_prefix("step - ").unwrap_or(l).to_string())
-            .collect();
+        if self.live_robot.is_none() {
+            // The physics cell when the problem has geometry, else the symbolic recording robot.
+            self.live_robot = Some(match sim::Cell::new(&scene, sim::SimConfig::default()) {
+                Ok(cell) => LiveRobot::Physics(Box::new(cell)),
+                Err(_) => LiveRobot::Symbolic(stdlib::RecordingRobot::new(&scene)),
+            });
+        }
+        let Some(live) = self.live_robot.as_mut() else {
+            return Reply::default();
+        };
+        let limits = stdlib::Limits::default();
+        let (result, calls) = match live {
+            LiveRobot::Physics(cell) => {
+                let r = stdlib::runtime::run(&script, cell.as_mut(), &scene, &limits);
+                let n = r.as_ref().map_or(0, |s| s.robot_calls);
+                let text = format!("ok: {n} command(s) carried out in the physics sandbox");
+                (r, vec![text])
+            }
+            LiveRobot::Symbolic(robot) => {
+                let before = robot.render().lines().count();
+                let r = stdlib::runtime::run(&script, robot, &scene, &limits);
+                let calls: Vec<String> = robot
+                    .render()
+                    .lines()
+                    .skip(before)
+                    .map(|l| l.strip_prefix("step - ").unwrap_or(l).to_string())
+                    .collect();
+                (r, calls)
+            }
+        };
         match result {
-            Ok(_) if calls.is_empty() => Reply::say("ok"),
             Ok(_) => Reply::say(calls.join("\n")),
             Err(mut e) => {
                 e.line = e.line.map(|l| l.saturating_sub(prefix_lines));
-                Reply::say(format!("error: {e}"))
+                // A failed physical cell refuses further commands: start a fresh one.
+                let reset = if matches!(self.live_robot, Some(LiveRobot::Physics(_)))
+                    && e.kind == stdlib::ErrorKind::Robot
+                {
+                    self.live_robot = None;
+                    "\n(the sandbox cell failed and was reset to the initial state)"
+                } else {
+                    ""
+                };
+                Reply::say(format!("error: {e}{reset}"))
             }
         }
     }
+}
+
+/// The robot `:rhai` drives: the physics cell, or the symbolic one for a cell without geometry.
+pub enum LiveRobot {
+    Physics(Box<sim::Cell>),
+    Symbolic(stdlib::RecordingRobot),
 }
