@@ -1,19 +1,13 @@
-//! `asmplan exec SCRIPT.rhai --dry-run`: run a lowered robot program on its own (the scene
-//! comes from its declarations) against the recording robot, print the call trace, and report
-//! a failure with the script line, the plan step and the `.asm` line of the action.
+//! `asmplan exec SCRIPT.rhai [--dry-run]`: run a lowered robot program on its own (the scene
+//! comes from its declarations) against the recording robot (print the call trace) or in the
+//! physics sandbox (print the sim report), and report a failure with the script line, the plan
+//! step and the `.asm` line of the action.
 
 use crate::cli::ExecArgs;
 use crate::exit;
 use stdlib::{Limits, RecordingRobot, RuntimeError, SourceMap};
 
 pub fn run(args: &ExecArgs, _color: bool) -> u8 {
-    if !args.dry_run {
-        eprintln!(
-            "error: `asmplan exec` runs scripts against the recording robot only: pass --dry-run \
-             (to simulate physics, use `asmplan run FILE.asm`)"
-        );
-        return exit::USAGE;
-    }
     let script = match crate::pipeline::read(&args.script) {
         Ok(s) => s,
         Err(e) => {
@@ -31,6 +25,9 @@ pub fn run(args: &ExecArgs, _color: bool) -> u8 {
             return exit::INPUT;
         }
     };
+    if !args.dry_run {
+        return simulate(&name, &script, &map);
+    }
     let mut robot = RecordingRobot::new(&scene);
     let result = stdlib::run(&script, &mut robot, &scene, &limits);
     print!("{}", robot.render());
@@ -85,5 +82,39 @@ fn report(name: &str, script: &str, map: &SourceMap, e: &RuntimeError) {
     eprintln!("error: {at}: {what}: {}", e.message);
     for line in map.context(script, e) {
         eprintln!("  = {line}");
+    }
+}
+
+/// Without `--dry-run`: the physics sandbox runs the script.
+fn simulate(name: &str, script: &str, map: &SourceMap) -> u8 {
+    let report = match sim::run_script(script, sim::SimConfig::default()) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {name}: cannot simulate: {e}");
+            return exit::INPUT;
+        }
+    };
+    print!("{}", report.human());
+    if let Some(err) = &report.script_error {
+        // The runtime's wording already names the script line.
+        eprintln!("error: {name}: {err}");
+        if let Some(line) = report.script_line {
+            let e = RuntimeError {
+                kind: stdlib::ErrorKind::Robot,
+                message: err.clone(),
+                line: Some(line),
+                column: None,
+                call_line: None,
+                step: None,
+            };
+            for l in map.context(script, &e) {
+                eprintln!("  = {l}");
+            }
+        }
+    }
+    if report.all_verified() {
+        exit::OK
+    } else {
+        exit::EXEC_FAILED
     }
 }

@@ -137,10 +137,21 @@ fn exec_stops_an_endless_loop_and_refuses_files_and_modules() {
 }
 
 #[test]
-fn exec_needs_dry_run() {
-    let o = asmplan(&["exec", "whatever.rhai"]);
+fn exec_without_dry_run_simulates_the_script() {
+    let dir = scratch("physics");
+    let out = dir.join("corner.rhai");
+    let o = asmplan(&["lower", "examples/corner.asm", "-o", s(&out)]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let o = asmplan(&["exec", s(&out)]);
+    assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
+    assert!(stdout(&o).contains("weld(arm, tube1, tube2)"), "{}", stdout(&o));
+}
+
+#[test]
+fn exec_of_a_missing_script_is_a_usage_error() {
+    let o = asmplan(&["exec", "no/such/script.rhai", "--dry-run"]);
     assert_eq!(code(&o), 2);
-    assert!(stderr(&o).contains("--dry-run"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no such file"), "{}", stderr(&o));
 }
 
 #[test]
