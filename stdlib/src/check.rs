@@ -17,6 +17,8 @@ pub const E_ARITY: &str = "E0503";
 pub const E_UNKNOWN_VAR: &str = "E0504";
 pub const E_SANDBOX: &str = "E0505";
 pub const E_ARG_TYPE: &str = "E0506";
+pub const W_NO_OBJECT: &str = "W0501";
+pub const W_NO_ATTR: &str = "W0502";
 
 /// Compile and check every `do` block of the program's domain.
 pub fn check_do_blocks(program: &Program) -> Vec<Diagnostic> {
@@ -24,6 +26,7 @@ pub fn check_do_blocks(program: &Program) -> Vec<Diagnostic> {
     for action in &program.domain.actions {
         if let Some(body) = &action.body {
             out.extend(check_block(action, body));
+            out.extend(check_literal_names(program, action, body));
         }
     }
     out
@@ -155,6 +158,73 @@ fn check_call(
 
 fn signature(name: &str) -> String {
     catalogue::lookup(name).map_or_else(|| name.to_string(), FnSpec::signature)
+}
+
+/// `object("name")` and `attr(x, "name")` with literal names the problem does not have:
+/// warnings (the domain may serve other problems), with "did you mean".
+fn check_literal_names(program: &Program, action: &Action, body: &DoBlock) -> Vec<Diagnostic> {
+    let mut engine = engine::sandboxed(&Limits::default());
+    engine.set_strict_variables(false);
+    let Ok(ast) = engine.compile(wrapper("do_block", action, &body.text)) else {
+        return Vec::new();
+    };
+    let objects: Vec<&str> = program
+        .problem
+        .objects
+        .iter()
+        .map(|o| o.name.as_str())
+        .collect();
+    let mut attrs: Vec<&str> = program
+        .problem
+        .objects
+        .iter()
+        .flat_map(|o| o.attrs.keys().map(String::as_str))
+        .collect();
+    // The preludes' geometry names count as known: a file without geometry still checks.
+    attrs.extend(
+        crate::prelude::prelude_sources()
+            .iter()
+            .flat_map(|p| p.attrs.iter().map(|a| a.name)),
+    );
+    attrs.sort_unstable();
+    attrs.dedup();
+    let mut out = Vec::new();
+    ast.walk(&mut |path: &[ASTNode]| {
+        let (call, receiver) = match path.last() {
+            Some(ASTNode::Expr(Expr::FnCall(call, _))) => (call, 0),
+            Some(ASTNode::Expr(Expr::MethodCall(call, _))) => (call, 1),
+            _ => return true,
+        };
+        let (index, known, code, what) = match call.name.as_str() {
+            "object" => (0usize, &objects, W_NO_OBJECT, "object"),
+            "attr" | "attr_list" => (1, &attrs, W_NO_ATTR, "attribute"),
+            _ => return true,
+        };
+        let Some(Expr::StringConstant(name, pos)) =
+            index.checked_sub(receiver).and_then(|i| call.args.get(i))
+        else {
+            return true;
+        };
+        if known.contains(&name.as_str()) {
+            return true;
+        }
+        let span = span_at(body, *pos, name.len() + 2);
+        let mut d = Diagnostic::warning(
+            code,
+            format!("the problem has no {what} named `{name}`"),
+            span,
+        )
+        .with_label(format!(
+            "no such {what} in problem `{}`",
+            program.problem.name
+        ));
+        if let Some(g) = lang::suggest::closest(name.as_str(), known.iter().copied()) {
+            d = d.with_hint(format!("did you mean `{g}`?"));
+        }
+        out.push(d);
+        true
+    });
+    out
 }
 
 /// The kind of a literal argument, for a type check that needs no running.

@@ -137,3 +137,16 @@ fn every_problem_in_a_block_is_reported() {
     let codes: Vec<&str> = d.iter().map(|d| d.code).collect();
     assert_eq!(codes, vec!["E0502", "E0503", "E0502"]);
 }
+
+#[test]
+fn literal_object_and_attribute_names_are_checked_against_the_problem() {
+    let (src, d) = check_body(" let x = object(\"t2\"); weld(r, t, object(\"t1\")); ");
+    assert_eq!(d.len(), 1, "{d:?}");
+    assert_eq!(d[0].code, "W0501");
+    assert!(!d[0].is_error());
+    assert_eq!(spanned(&src, &d[0]), "\"t2\"");
+    assert_eq!(d[0].hint.as_deref(), Some("did you mean `t1`?"));
+    let (_, d) = check_body(" log(attr(t, \"lenght\")); ");
+    assert_eq!(d.len(), 1, "{d:?}");
+    assert_eq!(d[0].code, "W0502");
+}
