@@ -99,3 +99,43 @@ fn every_module_has_a_header_and_no_trailing_whitespace() {
         }
     }
 }
+
+/// Every `"E0123"`/`"W0123"` code literal in the sources.
+fn codes_in_sources() -> Vec<(String, PathBuf)> {
+    let mut files = Vec::new();
+    for dir in ["src", "lang/src", "planner/src", "stdlib/src", "sim/src"] {
+        rust_files(&root().join(dir), &mut files);
+    }
+    let mut out = Vec::new();
+    for file in files {
+        let text = fs::read_to_string(&file).expect("readable");
+        let bytes = text.as_bytes();
+        for i in 0..bytes.len().saturating_sub(6) {
+            let w = &bytes[i..i + 7];
+            if w[0] == b'"'
+                && (w[1] == b'E' || w[1] == b'W')
+                && w[2..6].iter().all(u8::is_ascii_digit)
+                && w[6] == b'"'
+            {
+                out.push((text[i + 1..i + 6].to_string(), file.clone()));
+            }
+        }
+    }
+    out.sort();
+    out.dedup_by(|a, b| a.0 == b.0);
+    out
+}
+
+#[test]
+fn every_diagnostic_code_is_documented() {
+    let docs = fs::read_to_string(root().join("docs/diagnostics.md")).expect("docs/diagnostics.md");
+    let codes = codes_in_sources();
+    assert!(codes.len() > 40, "found the codes: {}", codes.len());
+    for (code, file) in codes {
+        assert!(
+            docs.contains(&format!("`{code}`")),
+            "{code} (used in {}) has no line in docs/diagnostics.md",
+            file.display()
+        );
+    }
+}
