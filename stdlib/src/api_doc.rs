@@ -137,7 +137,7 @@ const OUTRO: &str = "
    They must come before any other call; when run against a given scene they must agree with it.
 3. One function per action schema, named after the action, with the action's parameters.
    Its body is the action's `do` block.
-   An action without a `do` block gets the default body `log(`Action(${a}, ${b})`);`: it logs the action with its arguments and commands no robot.
+   An action without a `do` block gets the default body `` log(`Action(${a}, ${b})`); ``: it logs the action with its arguments and commands no robot.
 4. `let NAME = object(\"NAME\");` for every object (names that are not Rhai identifiers get `_` for other characters).
 5. The plan: for each step, a comment naming the step and its actions, `begin_step(N);`, one call of the action's function per plan action, and `end_step(N);`.
    With several robots each step's calls are grouped into tracks, one `track(robot);` line before each robot's share; a step's tracks may run concurrently and `end_step` is the barrier.

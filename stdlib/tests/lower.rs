@@ -247,3 +247,24 @@ problem p: d { objects { loop, object: thing; } goal { done(loop), done(object);
     let (_, r) = replay(&p.script, &p.scene);
     r.expect("runs");
 }
+
+#[test]
+fn a_plan_of_no_steps_lowers_to_a_program_that_does_nothing() {
+    let src = "domain d {
+    type thing;
+    pred done(thing);
+    action Do(x: thing) { eff done(x); }
+}
+problem p: d { objects { a: thing; } init { done(a); } goal { done(a); } }
+";
+    let (_, _, _, plan, p) = lower_src("d.asm", src);
+    assert!(plan.steps.is_empty());
+    assert!(
+        p.script.contains("// ---- plan: 0 steps ----"),
+        "{}",
+        p.script
+    );
+    let (robot, r) = replay(&p.script, &p.scene);
+    assert_eq!(r.expect("runs").steps, 0);
+    assert!(robot.trace().is_empty());
+}
