@@ -6,7 +6,7 @@
 mod domain;
 mod problem;
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 
 use crate::ast::{self, Ident};
 use crate::compile::Unit;
@@ -33,6 +33,8 @@ pub(crate) fn check(
             .collect(),
         warn: !units.iter().any(|u| u.syntax_errors),
         main: main.file,
+        suggestions: HashMap::new(),
+        suggest_budget: 500_000,
     };
     ctx.duplicate_uses(main);
 
@@ -121,6 +123,10 @@ pub(crate) struct Ctx<'d> {
     /// Warnings are given only for clean parses: a skipped statement makes "unused" guesses wrong.
     warn: bool,
     main: FileId,
+    /// Suggestions already looked up, by code, context and unknown name.
+    suggestions: HashMap<(&'static str, String, String), Option<String>>,
+    /// How many more candidate names suggestions may compare against.
+    suggest_budget: usize,
 }
 
 impl Ctx<'_> {
@@ -168,9 +174,21 @@ impl Ctx<'_> {
         let message = format!("unknown {what} `{}`{context}", name.name);
         let mut diag = Diagnostic::error(code, message, name.span)
             .with_label(format!("no {what} of this name"));
-        if let Some(hint) =
-            suggest::did_you_mean(suggest::closest(&name.name, candidates)).or(fallback)
-        {
+        // The same misspelling is often repeated many times: look for its match once.
+        let key = (code, context.to_string(), name.name.clone());
+        let suggestion = match self.suggestions.get(&key) {
+            Some(found) => found.clone(),
+            None if self.suggest_budget > 0 => {
+                let candidates: Vec<&str> = candidates.into_iter().collect();
+                self.suggest_budget = self.suggest_budget.saturating_sub(candidates.len().max(1));
+                let found = suggest::closest(&name.name, candidates).map(str::to_string);
+                self.suggestions.insert(key, found.clone());
+                found
+            }
+            // A file full of distinct unknown names must not take long to check.
+            None => None,
+        };
+        if let Some(hint) = suggest::did_you_mean(suggestion.as_deref()).or(fallback) {
             diag = diag.with_hint(hint);
         }
         self.error(diag);

@@ -279,3 +279,20 @@ proptest! {
         assert_sound(&text);
     }
 }
+
+#[test]
+fn many_distinct_unknown_names_check_quickly() {
+    let objects: Vec<String> = (0..800).map(|i| format!("x{i}: part;")).collect();
+    let goals: Vec<String> = (0..800).map(|i| format!("at(y{i}, bin);")).collect();
+    let text = format!(
+        "use test::cell;\nproblem p: cell {{ objects {{ bin: place; {} }} goal {{ {} }} }}",
+        objects.join(" "),
+        goals.join(" ")
+    );
+    let started = std::time::Instant::now();
+    let (_, compiled) = compile(&text);
+    let unknown = compiled.diagnostics.iter().filter(|d| d.code == "E0207").count();
+    assert_eq!(unknown, 800);
+    // Generous: the suggestion budget keeps this well under a second even unoptimised.
+    assert!(started.elapsed().as_secs() < 20, "took {:?}", started.elapsed());
+}
