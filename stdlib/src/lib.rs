@@ -9,12 +9,15 @@ pub mod catalogue;
 pub mod check;
 pub mod engine;
 pub mod lower;
+pub mod model_scene;
 pub mod names;
 pub mod prelude;
 pub mod recording;
 pub mod robot;
+pub mod run_error;
 pub mod runtime;
 pub mod scene;
+mod session;
 pub mod source_map;
 
 pub use call::RobotCall;
