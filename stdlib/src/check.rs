@@ -25,8 +25,7 @@ pub fn check_do_blocks(program: &Program) -> Vec<Diagnostic> {
     let mut out = Vec::new();
     for action in &program.domain.actions {
         if let Some(body) = &action.body {
-            out.extend(check_block(action, body));
-            out.extend(check_literal_names(program, action, body));
+            out.extend(check_block(program, action, body));
         }
     }
     out
@@ -43,7 +42,7 @@ pub fn wrapper(fn_name: &str, action: &Action, body: &str) -> String {
     format!("fn {fn_name}({}) {{\n{body}\n}}\n", params.join(", "))
 }
 
-fn check_block(action: &Action, body: &DoBlock) -> Vec<Diagnostic> {
+fn check_block(program: &Program, action: &Action, body: &DoBlock) -> Vec<Diagnostic> {
     // Two passes: without strict variables for syntax and calls (so every bad call is found),
     // then with them for the first unknown variable (Rhai stops at it).
     let mut engine = engine::sandboxed(&Limits::default());
@@ -74,6 +73,7 @@ fn check_block(action: &Action, body: &DoBlock) -> Vec<Diagnostic> {
         }
         true
     });
+    out.extend(check_literal_names(program, body, &ast));
     out
 }
 
@@ -162,12 +162,7 @@ fn signature(name: &str) -> String {
 
 /// `object("name")` and `attr(x, "name")` with literal names the problem does not have:
 /// warnings (the domain may serve other problems), with "did you mean".
-fn check_literal_names(program: &Program, action: &Action, body: &DoBlock) -> Vec<Diagnostic> {
-    let mut engine = engine::sandboxed(&Limits::default());
-    engine.set_strict_variables(false);
-    let Ok(ast) = engine.compile(wrapper("do_block", action, &body.text)) else {
-        return Vec::new();
-    };
+fn check_literal_names(program: &Program, body: &DoBlock, ast: &rhai::AST) -> Vec<Diagnostic> {
     let objects: Vec<&str> = program
         .problem
         .objects
