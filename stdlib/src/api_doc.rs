@@ -72,6 +72,7 @@ fn limits_section() -> String {
          Scripts run in a Rhai engine built from `Engine::new_raw()`: the functions above are all there is.\n\
          There is no file, network, module (`import` is a syntax error) or `eval` access; calling anything else is an error naming the function, with a \"did you mean\".\n\
          Variables must be declared (`let`) before use; a `do` block sees only its action's parameters.\n\
+         Object handles compare with `==` and `!=` (equal when they name the same object); numbers, strings and booleans have Rhai's usual operators.\n\
          `print` and `debug` go to the robot's log, like `log`.\n\n\
          | limit | default |\n|---|---|\n\
          | operations per run (stops `loop {{}}`) | {} |\n\

@@ -109,6 +109,9 @@ pub fn sandboxed(limits: &Limits) -> Engine {
     e.set_optimization_level(OptimizationLevel::None);
     e.disable_symbol("eval");
     e.register_type_with_name::<ObjHandle>("object");
+    // Handles compare by the object they name (operators, not catalogue functions).
+    e.register_fn("==", |a: ObjHandle, b: ObjHandle| a == b);
+    e.register_fn("!=", |a: ObjHandle, b: ObjHandle| a != b);
     // No `on_print`/`on_debug` callbacks: `print` and `debug` are catalogue functions that
     // log themselves (with a callback set, Rhai would demand they return strings).
     e

@@ -125,11 +125,14 @@ pub(crate) fn from_eval(
         {
             let (op, types) = sig.split_once(' ').unwrap_or((sig, ""));
             let types = friendly_types(types);
+            let hint = if op == "+" && types.contains("string") {
+                "; build text with backquotes: `a ${x} b`"
+            } else {
+                ""
+            };
             (
                 ErrorKind::Script,
-                format!(
-                    "`{op}` does not apply to {types}; build text with backquotes: `a ${{x}} b`"
-                ),
+                format!("`{op}` does not apply to {types}{hint}"),
             )
         }
         EvalAltResult::ErrorFunctionNotFound(sig, _) => {

@@ -199,6 +199,21 @@ fn operators_on_the_wrong_types_say_so() {
 }
 
 #[test]
+fn handles_compare_by_object() {
+    let script = format!(
+        "{CELL_LETS}if t1 == t2 || t1 != object(\"t1\") {{ throw \"equality\"; }}\nlog(t1 == t1);"
+    );
+    let (_, r) = replay(&script, &cell());
+    r.expect("handles compare");
+    // A handle never equals a value of another type.
+    let (_, r) = replay(
+        &format!("{CELL_LETS}if t1 == 1 {{ throw \"equal\"; }}"),
+        &cell(),
+    );
+    r.expect("an object is not a number");
+}
+
+#[test]
 fn wrong_argument_types_are_named() {
     let e = run_err(&format!("{CELL_LETS}weld(arm, t1, 3);"));
     assert_eq!(e.kind, ErrorKind::Script);
