@@ -137,6 +137,38 @@ fn exec_stops_an_endless_loop_and_refuses_files_and_modules() {
 }
 
 #[test]
+fn an_endless_loop_in_a_do_block_is_stopped_with_its_step() {
+    let dir = scratch("spin");
+    let file = dir.join("spin.asm");
+    std::fs::write(
+        &file,
+        "domain d {\n    type robot, tube;\n    pred done(tube);\n    action Spin(r: robot, t: tube) {\n        uses r;\n        eff done(t);\n        do {\n            let n = 0;\n            while n >= 0 { n += 1; }\n        }\n    }\n}\nproblem p: d { objects { arm: robot; t1: tube; } goal { done(t1); } }\n",
+    )
+    .expect("written");
+    let o = asmplan(&["check", s(&file)]);
+    assert_eq!(
+        code(&o),
+        0,
+        "an endless loop is not a check error: {}",
+        stderr(&o)
+    );
+    let out = dir.join("spin.rhai");
+    let o = asmplan(&["lower", s(&file), "-o", s(&out)]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let o = asmplan(&["exec", s(&out), "--dry-run"]);
+    assert_eq!(code(&o), 5, "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("limit: the script ran past its operation limit"),
+        "{err}"
+    );
+    assert!(
+        err.contains("= plan step 1 of 1: the call `Spin(arm, t1);`"),
+        "{err}"
+    );
+}
+
+#[test]
 fn exec_without_dry_run_simulates_the_script() {
     let dir = scratch("physics");
     let out = dir.join("corner.rhai");
@@ -144,7 +176,11 @@ fn exec_without_dry_run_simulates_the_script() {
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let o = asmplan(&["exec", s(&out)]);
     assert_eq!(code(&o), 0, "{}{}", stdout(&o), stderr(&o));
-    assert!(stdout(&o).contains("weld(arm, tube1, tube2)"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("weld(arm, tube1, tube2)"),
+        "{}",
+        stdout(&o)
+    );
 }
 
 #[test]
