@@ -23,7 +23,7 @@ pub const FINGER_LEN: f64 = 70.0;
 pub const FINGER_THICK: f64 = 8.0;
 pub const FINGER_WIDTH: f64 = 20.0;
 /// How much wider than the tube each finger stands when open, mm.
-pub const FINGER_OPEN_GAP: f64 = 15.0;
+pub const FINGER_OPEN_GAP: f64 = 9.0;
 /// Tube density, kg/mm³ (a thin-walled steel tube's mass spread over the solid capsule).
 const TUBE_DENSITY: f32 = 2.5e-6;
 
@@ -161,8 +161,8 @@ impl Cell {
                 .map(|t| t.length)
                 .fold(200.0, f64::max);
             let plate = cuboid(
-                n * c.pitch / 2.0 + 10.0,
                 longest / 2.0 + 20.0,
+                n * c.pitch / 2.0 + 10.0,
                 TRAY_TOP / 2.0,
             )
             .translation(Vector::new(
@@ -194,7 +194,8 @@ impl Cell {
                 f.angle_deg.to_radians(),
             );
             let pads = w.insert_body(RigidBodyBuilder::fixed().pose(to_pose(&frame)));
-            let pad_half_w = size + JAW_OPEN_GAP + JAW_THICK + 4.0;
+            // Narrow pads: the jaws float above them, clear of tubes lying nearby.
+            let pad_half_w = 0.8 * size;
             for s in [-1.0, 1.0] {
                 let pad = cuboid(PAD_HALF, pad_half_w, PAD_TOP / 2.0)
                     .translation(Vector::new(
@@ -430,10 +431,16 @@ impl Cell {
         }
         for (b, p) in targets {
             if let Some(body) = self.phys.world.bodies.get_mut(b) {
+                let mut pose = to_pose(&p);
+                // Same rotation, same hemisphere: a sign flip of the quaternion would read as a
+                // full turn in one step and fling whatever the body holds.
+                if pose.rotation.dot(body.position().rotation) < 0.0 {
+                    pose.rotation = -pose.rotation;
+                }
                 if teleport {
-                    body.set_position(to_pose(&p), true);
+                    body.set_position(pose, true);
                 } else {
-                    body.set_next_kinematic_position(to_pose(&p));
+                    body.set_next_kinematic_position(pose);
                 }
             }
         }

@@ -2,7 +2,7 @@
 //! two_arms), and their plans as robot calls in plan order: for tests, benchmarks and trying
 //! the sandbox without the front end. They mirror the example files; they do not read them.
 
-use stdlib::{Handle, Kind, Robot, RobotResult, SceneFact, SceneObject, SceneSpec};
+use stdlib::{Handle, Kind, Robot, RobotCall, RobotResult, SceneFact, SceneObject, SceneSpec};
 
 /// A scene under construction.
 #[derive(Default)]
@@ -75,32 +75,10 @@ impl SceneBuilder {
     }
 }
 
-/// One generic-level call, as a lowered program would make it.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Call {
-    BeginStep(usize),
-    EndStep(usize),
-    Open(Handle, Handle),
-    Close(Handle, Handle),
-    PickAndPlace(Handle, Handle, Handle, Handle),
-    Weld(Handle, Handle, Handle),
-    OffsetX(Handle, f64),
-    OffsetY(Handle, f64),
-}
-
 /// Make the calls in order, stopping at the first failure.
-pub fn run_calls(robot: &mut dyn Robot, calls: &[Call]) -> RobotResult {
+pub fn run_calls(robot: &mut dyn Robot, calls: &[RobotCall]) -> RobotResult {
     for c in calls {
-        match *c {
-            Call::BeginStep(s) => robot.begin_step(s)?,
-            Call::EndStep(s) => robot.end_step(s)?,
-            Call::Open(r, f) => robot.open(r, f)?,
-            Call::Close(r, f) => robot.close(r, f)?,
-            Call::PickAndPlace(r, c, f, t) => robot.pick_and_place(r, c, f, t)?,
-            Call::Weld(r, a, b) => robot.weld(r, a, b)?,
-            Call::OffsetX(o, mm) => robot.offset_x(o, mm)?,
-            Call::OffsetY(o, mm) => robot.offset_y(o, mm)?,
-        }
+        c.apply(robot)?;
     }
     Ok(())
 }
@@ -108,11 +86,11 @@ pub fn run_calls(robot: &mut dyn Robot, calls: &[Call]) -> RobotResult {
 /// An example scene and a valid plan for it, one action per step in the given order.
 pub struct Example {
     pub spec: SceneSpec,
-    pub calls: Vec<Call>,
+    pub calls: Vec<RobotCall>,
 }
 
 struct Plan {
-    calls: Vec<Call>,
+    calls: Vec<RobotCall>,
     step: usize,
 }
 
@@ -123,22 +101,49 @@ impl Plan {
             step: 0,
         }
     }
-    /// One plan step holding the given actions (each a list of calls).
-    fn step(&mut self, actions: Vec<Vec<Call>>) {
-        self.calls.push(Call::BeginStep(self.step));
+    /// One plan step holding the given actions (each a list of calls, opened by its track).
+    fn step(&mut self, actions: Vec<Vec<RobotCall>>) {
+        self.calls.push(RobotCall::BeginStep(self.step));
         for a in actions {
-            self.calls.extend(a);
+            for c in a {
+                self.calls.push(match c {
+                    RobotCall::BeginTrack { robot, .. } => RobotCall::BeginTrack {
+                        step: self.step,
+                        robot,
+                    },
+                    other => other,
+                });
+            }
         }
-        self.calls.push(Call::EndStep(self.step));
+        self.calls.push(RobotCall::EndStep(self.step));
         self.step += 1;
     }
 }
 
-fn pick(r: Handle, c: Handle, f: Handle, t: Handle) -> Vec<Call> {
+fn weld(r: Handle, a: Handle, b: Handle) -> Vec<RobotCall> {
     vec![
-        Call::Open(r, f),
-        Call::PickAndPlace(r, c, f, t),
-        Call::Close(r, f),
+        RobotCall::BeginTrack { step: 0, robot: r },
+        RobotCall::Weld { robot: r, a, b },
+    ]
+}
+
+fn pick(r: Handle, c: Handle, f: Handle, t: Handle) -> Vec<RobotCall> {
+    vec![
+        RobotCall::BeginTrack { step: 0, robot: r },
+        RobotCall::Open {
+            robot: r,
+            fastener: f,
+        },
+        RobotCall::PickAndPlace {
+            robot: r,
+            from: c,
+            to: f,
+            object: t,
+        },
+        RobotCall::Close {
+            robot: r,
+            fastener: f,
+        },
     ]
 }
 
@@ -173,7 +178,7 @@ fn pair(
     let mut plan = Plan::new();
     plan.step(vec![pick(r, tray, f1, t1)]);
     plan.step(vec![pick(r, tray, f2, t2)]);
-    plan.step(vec![vec![Call::Weld(r, t1, t2)]]);
+    plan.step(vec![weld(r, t1, t2)]);
     Example {
         spec: b.build(),
         calls: plan.calls,
@@ -258,7 +263,7 @@ pub fn frame() -> Example {
         plan.step(vec![pick(r, tray, f[i], t[i])]);
     }
     for i in 0..4 {
-        plan.step(vec![vec![Call::Weld(r, t[i], t[(i + 1) % 4])]]);
+        plan.step(vec![weld(r, t[i], t[(i + 1) % 4])]);
     }
     Example {
         spec: b.build(),
@@ -297,8 +302,8 @@ pub fn two_arms() -> Example {
     }
     for i in 0..4 {
         plan.step(vec![
-            vec![Call::Weld(west, tw[i], tw[(i + 1) % 4])],
-            vec![Call::Weld(east, te[i], te[(i + 1) % 4])],
+            weld(west, tw[i], tw[(i + 1) % 4]),
+            weld(east, te[i], te[(i + 1) % 4]),
         ]);
     }
     Example {

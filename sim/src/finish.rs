@@ -207,6 +207,7 @@ impl Cell {
                         yaw: here.yaw,
                     },
                     &place,
+                    None,
                 )
                 .is_ok()
             }) else {
@@ -411,6 +412,8 @@ impl Cell {
             physics_steps: self.steps,
             dt: self.config.dt,
             sketch: self.sketch(),
+            script_error: None,
+            script_line: None,
             trace: std::mem::take(&mut self.trace),
         };
         report.round_for_output();

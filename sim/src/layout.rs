@@ -3,7 +3,9 @@
 //! dimensions of the fixtures this sandbox builds. Pure data: no rapier here.
 //!
 //! Trays: a container has only `at`, so its tubes lie side by side in it, parallel to the
-//! table's y axis, `pitch` apart along x, centred on `at`, in the order of their `in(t, c)` facts.
+//! table's x axis, `pitch` apart along y (the widest tube's diameter plus 22 mm: room for the open
+//! fingers), centred on `at`, in the order of their `in(t, c)` facts.
+//! (Along y they would cross the fixtures of `two_arms.asm`, whose trays stand 100 mm from them.)
 //! Fasteners: a tube clamped in fastener f lies centred at `f.at`, its axis along `f.angle`.
 
 use crate::config::SimConfig;
@@ -13,7 +15,7 @@ use stdlib::{Handle, Kind, SceneSpec};
 /// Height of the tray's bottom plate above the table top, mm.
 pub const TRAY_TOP: f64 = 10.0;
 /// Height of a clamp's cradle pads above the table top, mm.
-pub const PAD_TOP: f64 = 30.0;
+pub const PAD_TOP: f64 = 40.0;
 /// Distance of each of a clamp's two pads from its centre along its axis, mm.
 pub const PAD_OFFSET: f64 = 70.0;
 /// Half length of a pad (and its jaws) along the clamp axis, mm.
@@ -23,7 +25,7 @@ pub const JAW_THICK: f64 = 8.0;
 /// Extra clearance of each jaw from a tube's side when open, mm.
 pub const JAW_OPEN_GAP: f64 = 12.0;
 /// Free space between neighbouring tubes in a tray, mm.
-pub const TRAY_GAP: f64 = 45.0;
+pub const TRAY_GAP: f64 = 22.0;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct RobotGeom {
@@ -297,10 +299,10 @@ impl Layout {
     /// Where a tube lies in slot `slot` of container `c`.
     pub fn slot_pose(&self, c: &ContainerGeom, slot: usize, radius: f64) -> PlanPose {
         let n = c.slots.len().max(1) as f64;
-        let x = c.at[0] + (slot as f64 - (n - 1.0) / 2.0) * c.pitch;
+        let y = c.at[1] + (slot as f64 - (n - 1.0) / 2.0) * c.pitch;
         PlanPose {
-            centre: [x, c.at[1], TRAY_TOP + radius],
-            yaw: std::f64::consts::FRAC_PI_2,
+            centre: [c.at[0], y, TRAY_TOP + radius],
+            yaw: 0.0,
         }
     }
 

@@ -15,17 +15,19 @@ mod ops;
 pub mod physics;
 pub mod report;
 mod robot;
+mod script;
 
 pub use cell::Cell;
 pub use config::{Fault, SimConfig};
-pub use demo::{Call, run_calls};
+pub use demo::run_calls;
 pub use error::SetupError;
 pub use report::{Report, Verdict};
+pub use script::{run, run_script};
 
 /// Build the cell of `spec`, make `calls` in order, judge and report.
 pub fn run_calls_in(
     spec: &stdlib::SceneSpec,
-    calls: &[Call],
+    calls: &[stdlib::RobotCall],
     config: SimConfig,
 ) -> Result<Report, SetupError> {
     let mut cell = Cell::new(spec, config)?;

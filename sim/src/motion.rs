@@ -191,14 +191,22 @@ impl Cell {
         Ok(())
     }
 
-    /// Check that the arm can stand at `wp`: within its declared reach and solvable by IK.
-    pub fn check_reach(&self, arm: usize, wp: Waypoint, place: &str) -> Result<(), String> {
+    /// Check that the arm can stand at `wp`: the place's declared point (`declared`, else the
+    /// waypoint) within its declared reach, and the waypoint solvable by IK.
+    pub fn check_reach(
+        &self,
+        arm: usize,
+        wp: Waypoint,
+        place: &str,
+        declared: Option<[f64; 2]>,
+    ) -> Result<(), String> {
         let a = &self.arms[arm];
-        let d = ((wp.at.x - a.geom.base[0]).powi(2) + (wp.at.y - a.geom.base[1]).powi(2)).sqrt();
+        let at = declared.unwrap_or([wp.at.x, wp.at.y]);
+        let d = (at[0] - a.geom.base[0]).hypot(at[1] - a.geom.base[1]);
         if d > a.geom.reach + 1e-6 {
             return Err(format!(
                 "unreachable: {place} at ({:.1}, {:.1}) is {d:.0} mm from `{}`'s base, beyond its reach of {:.0} mm",
-                wp.at.x, wp.at.y, a.geom.name, a.geom.reach
+                at[0], at[1], a.geom.name, a.geom.reach
             ));
         }
         let r = kinematics::tool_down(nearest_half_turn(wp.yaw, a.yaw));

@@ -2,13 +2,16 @@
 //! transfer, lower, release and retreat waypoints; clamp open/close; weld (only where two tubes
 //! touch; welded tubes become one rigid body); offsets along the table axes.
 
-use crate::cell::{Cell, FINGER_OPEN_GAP, Grasp, plan_iso};
+use crate::cell::{
+    Cell, FINGER_LEN, FINGER_OPEN_GAP, FINGER_THICK, FINGER_TIP, FINGER_WIDTH, Grasp, plan_iso,
+};
 use crate::judge::{self, Segment};
+use crate::kinematics;
 use crate::layout::{JAW_OPEN_GAP, Layout, PlanPose, Start};
-use crate::motion::{FAST, SLOW, Waypoint};
+use crate::motion::{FAST, SLOW, Waypoint, nearest_half_turn};
 use crate::physics::{from_pose, to_pose};
 use crate::report::WeldRecord;
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 use stdlib::Handle;
 
@@ -189,6 +192,76 @@ impl Cell {
         Ok(())
     }
 
+    /// The point a place's reach is judged by: its declared `at`.
+    fn declared_at(&self, place: Handle) -> Option<[f64; 2]> {
+        self.layout
+            .fastener(place)
+            .map(|f| f.at)
+            .or_else(|| self.layout.container(place).map(|c| c.at))
+    }
+
+    /// Would the open fingers, with the tool at `tool`, stay clear of every other tube?
+    fn fingers_clear(&self, ti: usize, tool: &Isometry3<f64>, gap: f64) -> bool {
+        let shape = Cuboid::new(Vector::new(
+            (FINGER_WIDTH / 2.0) as f32,
+            (FINGER_THICK / 2.0) as f32,
+            (FINGER_LEN / 2.0) as f32,
+        ));
+        let cols = &self.phys.world.colliders;
+        [-1.0, 1.0].iter().all(|side| {
+            let at = tool
+                * Translation3::new(
+                    0.0,
+                    side * (gap + FINGER_THICK / 2.0),
+                    FINGER_TIP - FINGER_LEN / 2.0,
+                );
+            let pose = to_pose(&at);
+            self.tubes.iter().enumerate().all(|(i, t)| {
+                let Some(c) = t.collider.and_then(|c| cols.get(c)) else {
+                    return true;
+                };
+                i == ti
+                    || rapier3d::parry::query::distance(&pose, &shape, c.position(), c.shape())
+                        .map_or(true, |d| f64::from(d.distance) > 1.0)
+            })
+        })
+    }
+
+    /// Tool poses to grasp a tube at `src` and set it at `dst`, gripping it at the middle or,
+    /// where another tube lies there (a tee's bar), 35 mm to one side.
+    fn grip_points(
+        &self,
+        arm: usize,
+        ti: usize,
+        src: &PlanPose,
+        dst: &PlanPose,
+    ) -> (PlanPose, PlanPose) {
+        let yaw_src = nearest_half_turn(src.yaw, self.arms[arm].yaw);
+        let yaw_dst = nearest_half_turn(dst.yaw, yaw_src);
+        let gap = self.tubes[ti].geom.radius + FINGER_OPEN_GAP;
+        let at = |p: &PlanPose, yaw: f64, u: f64| PlanPose {
+            centre: [
+                p.centre[0] + yaw.cos() * u,
+                p.centre[1] + yaw.sin() * u,
+                p.centre[2],
+            ],
+            yaw,
+        };
+        for u in [0.0, 35.0, -35.0] {
+            let (a, b) = (at(src, yaw_src, u), at(dst, yaw_dst, u));
+            let tool = |p: &PlanPose| {
+                Isometry3::from_parts(
+                    Translation3::new(p.centre[0], p.centre[1], p.centre[2]),
+                    UnitQuaternion::from_rotation_matrix(&kinematics::tool_down(p.yaw)),
+                )
+            };
+            if self.fingers_clear(ti, &tool(&a), gap) && self.fingers_clear(ti, &tool(&b), gap) {
+                return (a, b);
+            }
+        }
+        (at(src, yaw_src, 0.0), at(dst, yaw_dst, 0.0))
+    }
+
     pub(crate) fn do_pick_and_place(
         &mut self,
         robot: Handle,
@@ -198,12 +271,13 @@ impl Cell {
     ) -> Result<(), String> {
         let arm = self.arm_of(robot)?;
         let ti = self.tube_of(object)?;
-        let src = self.believed_pose(ti, from)?;
-        let dst = self.believed_pose(ti, to)?;
+        let (src_tube, dst_tube) = (self.believed_pose(ti, from)?, self.believed_pose(ti, to)?);
         let (from_name, to_name) = (self.place_name(from), self.place_name(to));
-        for (p, name) in [(&src, &from_name), (&dst, &to_name)] {
-            self.check_reach(arm, Cell::above(p, 0.0), name)?;
-            self.check_reach(arm, Cell::travel(p), name)?;
+        let (src, dst) = self.grip_points(arm, ti, &src_tube, &dst_tube);
+        for (p, name, h) in [(&src, &from_name, from), (&dst, &to_name, to)] {
+            let declared = self.declared_at(h);
+            self.check_reach(arm, Cell::above(p, 0.0), name, declared)?;
+            self.check_reach(arm, Cell::travel(p), name, declared)?;
         }
         self.grasp_at(arm, ti, &src, &from_name)?;
         let src_travel = Cell::travel(&src);
@@ -330,7 +404,7 @@ impl Cell {
             yaw,
         };
         let place = format!("the joint of `{na}` and `{nb}`");
-        self.check_reach(arm, Cell::above(&spot, 0.0), &place)?;
+        self.check_reach(arm, Cell::above(&spot, 0.0), &place, None)?;
         self.move_fingers(arm, 6.0)?;
         self.move_tool(arm, Cell::travel(&spot), FAST, &place)?;
         self.move_tool(arm, Cell::above(&spot, 0.0), SLOW, &place)?;
@@ -393,9 +467,10 @@ impl Cell {
         let place = format!("tube `{name}`");
         let arm = (0..self.arms.len())
             .find(|&a| {
-                self.check_reach(a, Cell::above(&here, 0.0), &place).is_ok()
+                self.check_reach(a, Cell::above(&here, 0.0), &place, None)
+                    .is_ok()
                     && self
-                        .check_reach(a, Cell::above(&there, 0.0), &place)
+                        .check_reach(a, Cell::above(&there, 0.0), &place, None)
                         .is_ok()
             })
             .ok_or_else(|| {

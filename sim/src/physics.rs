@@ -135,8 +135,11 @@ impl Phys {
             .and_then(|c| Part::decode(c.user_data))
     }
 
-    /// Every collider pair in contact (within `within` mm), sorted for determinism.
+    /// Every collider pair in contact (within `within` mm), sorted for determinism. The narrow
+    /// phase nominates the pairs (its cached distances may be stale by the recycle distance);
+    /// the distance reported is measured exactly on the current poses.
     pub fn touches(&self, within: f64) -> Vec<Touch> {
+        let cols = &self.world.colliders;
         let mut out = Vec::new();
         for pair in self.world.narrow_phase.contact_pairs() {
             let mut min = f64::INFINITY;
@@ -145,12 +148,26 @@ impl Phys {
                     min = min.min(f64::from(pt.dist));
                 }
             }
-            if min > within {
+            if min > within + 1.5 {
                 continue;
             }
-            if let (Some(a), Some(b)) = (self.part(pair.collider1), self.part(pair.collider2)) {
+            let (Some(c1), Some(c2)) = (cols.get(pair.collider1), cols.get(pair.collider2)) else {
+                continue;
+            };
+            let exact = rapier3d::parry::query::contact(
+                c1.position(),
+                c1.shape(),
+                c2.position(),
+                c2.shape(),
+                within as f32,
+            );
+            let Ok(Some(contact)) = exact else {
+                continue;
+            };
+            let dist = f64::from(contact.dist);
+            if let (Some(a), Some(b)) = (Part::decode(c1.user_data), Part::decode(c2.user_data)) {
                 let (a, b) = if a <= b { (a, b) } else { (b, a) };
-                out.push(Touch { a, b, dist: min });
+                out.push(Touch { a, b, dist });
             }
         }
         out.sort_by(|x, y| (x.a, x.b).cmp(&(y.a, y.b)).then(x.dist.total_cmp(&y.dist)));

@@ -204,6 +204,10 @@ pub struct Report {
     pub physics_steps: u64,
     pub dt: f64,
     pub sketch: Sketch,
+    /// The script's error when the program stopped (as the runtime words it).
+    pub script_error: Option<String>,
+    /// The script line of the failing plan action's call (map it with the source map).
+    pub script_line: Option<usize>,
     #[serde(skip)]
     pub trace: Vec<TraceFrame>,
 }

@@ -101,8 +101,8 @@ impl Cell {
                         format!("in {} (open)", cl.geom.name)
                     }
                 } else if let Some(tray) = self.layout.containers.iter().find(|t| {
-                    (c.x - t.at[0]).abs() < t.pitch * (t.slots.len() as f64) / 2.0 + 5.0
-                        && (c.y - t.at[1]).abs() < 10.0
+                    (c.y - t.at[1]).abs() < t.pitch * (t.slots.len() as f64) / 2.0 + 5.0
+                        && (c.x - t.at[0]).abs() < 10.0
                 }) {
                     format!("in {}", tray.name)
                 } else {

@@ -1,0 +1,44 @@
+//! Running a lowered Rhai program in the cell: compile it in stdlib's sandboxed engine, build the
+//! cell from the scene, let stdlib's runtime drive the `Robot` calls, then judge. A script error
+//! that is not a robot failure (a bad argument, a limit) becomes the run's failure with its line.
+
+use crate::cell::Cell;
+use crate::config::SimConfig;
+use crate::error::SetupError;
+use crate::report::{Failure, Report, Verdict};
+use stdlib::{ErrorKind, Limits, SceneSpec};
+
+/// Simulate `script` (a program lowered for `scene`) and report.
+pub fn run(script: &str, scene: &SceneSpec, config: SimConfig) -> Result<Report, SetupError> {
+    let limits = Limits::default();
+    stdlib::compile(script, &limits)
+        .map_err(|e| SetupError::one(format!("the robot program does not compile: {e}")))?;
+    let mut cell = Cell::new(scene, config)?;
+    let outcome = stdlib::run(script, &mut cell, scene, &limits);
+    let cell_failed = cell.failure.is_some();
+    let mut report = cell.finish();
+    if let Err(e) = outcome {
+        if !cell_failed && e.kind != ErrorKind::Robot {
+            report.failure = Some(Failure {
+                step: e.step,
+                command: match e.line {
+                    Some(l) => format!("script line {l}"),
+                    None => "script".into(),
+                },
+                time: report.sim_time_s,
+                reason: e.message.clone(),
+            });
+            report.verdict = Verdict::ExecutionFailed;
+        }
+        report.script_error = Some(e.to_string());
+        report.script_line = e.call_line.or(e.line);
+    }
+    Ok(report)
+}
+
+/// Simulate a lowered script on its own: the scene comes from its declarations.
+pub fn run_script(script: &str, config: SimConfig) -> Result<Report, SetupError> {
+    let scene = stdlib::scene_from_script(script, &Limits::default())
+        .map_err(|e| SetupError::one(format!("the robot program's scene: {e}")))?;
+    run(script, &scene, config)
+}
