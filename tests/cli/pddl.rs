@@ -234,3 +234,48 @@ fn corpus_problems_check_clean_through_the_cli() {
         assert_eq!(code(&out), 0, "{}", stderr(&out));
     }
 }
+
+/// The plan file of `asmplan plan … -o PLAN` as the PDDL tools read it.
+/// Fast Downward's only plan reader (its driver's plan manager) accepts a file only when the last
+/// line is `; cost = N (unit cost)`; pddl-pyvalidator matches action names case-sensitively, so a
+/// plan for a `.asm` problem must use the exported PDDL names (`lang::pddl::Names::plan_line`).
+/// If this fails, the fix belongs in `ipc_text` in src/commands/plan.rs.
+#[test]
+fn ipc_plans_are_read_by_fast_downward_and_match_the_exported_names() {
+    let dir = temp_dir("ipc");
+    fs::create_dir_all(&dir).expect("temp dir");
+    let plan = dir.join("butt.plan");
+    let out = asmplan(&[
+        "plan",
+        "examples/butt.asm",
+        "-o",
+        plan.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let text = fs::read_to_string(&plan).expect("plan written");
+    let actions: Vec<&str> = text.lines().filter(|l| l.starts_with('(')).collect();
+    let last = text.lines().last().unwrap_or_default();
+    assert_eq!(
+        last,
+        format!("; cost = {} (unit cost)", actions.len()),
+        "Fast Downward's plan reader needs this last line (src/commands/plan.rs ipc_text):\n{text}"
+    );
+    assert!(
+        text.ends_with('\n'),
+        "the cost line ends with a newline: {text:?}"
+    );
+    let program = compile_asm(&root().join("examples/butt.asm"));
+    let (domain, _) = lang::pddl::write(&program);
+    for line in &actions {
+        let name = line
+            .trim_start_matches('(')
+            .split([' ', ')'])
+            .next()
+            .unwrap_or_default();
+        assert!(
+            domain.contains(&format!("(:action {name}\n")),
+            "`{name}` is not an action of the exported domain; name plan steps with lang::pddl::Names::plan_line (src/commands/plan.rs ipc_text):\n{text}"
+        );
+    }
+    let _ = fs::remove_dir_all(&dir);
+}
