@@ -178,7 +178,9 @@ fn exported_files_check_clean() {
         p.to_str().expect("utf-8"),
     ]);
     assert_eq!(code(&check), 0, "{}", stderr(&check));
-    assert_eq!(stderr(&check).trim(), "", "no diagnostics");
+    let err = stderr(&check);
+    assert!(!err.contains("[E") && !err.contains("[W"), "no diagnostics: {err}");
+    assert!(err.contains("0 warnings"), "{err}");
     let _ = fs::remove_dir_all(&dir);
 }
 

@@ -92,7 +92,7 @@ def main():
         (HERE / "blocksworld" / f"prob{n:02d}.pddl").write_text(blocksworld(n, 1000 + n))
     for p in [1, 2, 3, 4, 5, 6, 8, 10]:
         (HERE / "miconic" / f"prob{p:02d}.pddl").write_text(miconic(p, p + 2, 2000 + p))
-    for c in [2, 3, 4, 5, 6, 8, 10]:
+    for c in [1, 2, 3, 4, 5, 6, 8, 10]:
         (HERE / "ferry" / f"prob{c:02d}.pddl").write_text(ferry(c, 3 + c // 3, 3000 + c))
 
 

@@ -1,0 +1,5 @@
+(define (problem ferry-01)
+  (:domain ferry)
+  (:objects c0 - car l0 l1 l2 - location)
+  (:init (at-ferry l1) (empty-ferry) (at c0 l2))
+  (:goal (and (at c0 l1))))
