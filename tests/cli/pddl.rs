@@ -179,7 +179,10 @@ fn exported_files_check_clean() {
     ]);
     assert_eq!(code(&check), 0, "{}", stderr(&check));
     let err = stderr(&check);
-    assert!(!err.contains("[E") && !err.contains("[W"), "no diagnostics: {err}");
+    assert!(
+        !err.contains("[E") && !err.contains("[W"),
+        "no diagnostics: {err}"
+    );
     assert!(err.contains("0 warnings"), "{err}");
     let _ = fs::remove_dir_all(&dir);
 }
