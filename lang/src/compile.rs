@@ -134,6 +134,7 @@ fn parse_unit(
     let parsed = parser::parse(file, &lexed.tokens, text.len());
     let cutoff = lexed.delimiter_trouble.unwrap_or(usize::MAX);
     let mut seen = BTreeSet::new();
+    let mut line_starts: Option<Vec<usize>> = None;
     for error in &parsed.errors {
         syntax_errors = true;
         let span = *error.span();
@@ -150,7 +151,8 @@ fn parse_unit(
                 .get(prev.end..span.start)
                 .is_some_and(|gap| gap.contains('\n'))
         {
-            let (line, _) = db.line_col(file, prev.end as u32);
+            let line_starts = line_starts.get_or_insert_with(|| line_starts_of(text));
+            let line = line_starts.partition_point(|&start| start <= prev.end);
             diag = diag.with_hint(format!("is a `;` missing at the end of line {line}?"));
         }
         syntax.push(diag);
@@ -180,6 +182,18 @@ fn parse_unit(
         poisoned,
         syntax_errors,
     }
+}
+
+/// Where each line of `text` starts.
+pub(crate) fn line_starts_of(text: &str) -> Vec<usize> {
+    std::iter::once(0)
+        .chain(
+            text.bytes()
+                .enumerate()
+                .filter(|&(_, b)| b == b'\n')
+                .map(|(i, _)| i + 1),
+        )
+        .collect()
 }
 
 /// A chumsky error as E0110 (unexpected token) or E0111 (unexpected end of file).

@@ -139,6 +139,15 @@ pub fn lex(file: FileId, text: &str) -> Lexed<'_> {
         diagnostics: Vec::new(),
         open: Vec::new(),
         delimiter_trouble: None,
+        misindented: None,
+        line_starts: std::iter::once(0)
+            .chain(
+                text.bytes()
+                    .enumerate()
+                    .filter(|&(_, b)| b == b'\n')
+                    .map(|(i, _)| i + 1),
+            )
+            .collect(),
     };
     lexer.run();
     Lexed {
@@ -158,6 +167,10 @@ struct Lexer<'src> {
     /// Open brackets: the opening byte and its offset.
     open: Vec<(u8, usize)>,
     delimiter_trouble: Option<usize>,
+    /// Where each line starts (offset 0 and every byte after a `\n`).
+    line_starts: Vec<usize>,
+    /// The first `{ … }` pair whose `}` starts a line indented unlike the `{`'s line.
+    misindented: Option<(usize, usize)>,
 }
 
 fn closer_of(open: u8) -> u8 {
@@ -193,6 +206,31 @@ impl<'src> Lexer<'src> {
         self.text
             .get(self.pos..)
             .and_then(|rest| rest.chars().next())
+    }
+
+    /// The offset where the line holding offset `at` starts.
+    fn line_start(&self, at: usize) -> usize {
+        let line = self.line_starts.partition_point(|&start| start <= at);
+        line.checked_sub(1)
+            .and_then(|i| self.line_starts.get(i))
+            .copied()
+            .unwrap_or(0)
+    }
+
+    /// The indentation (in bytes) of the line holding offset `at`.
+    fn line_indent(&self, at: usize) -> usize {
+        let start = self.line_start(at);
+        self.bytes.get(start..).map_or(0, |rest| {
+            rest.iter()
+                .take_while(|&&c| c == b' ' || c == b'\t')
+                .count()
+        })
+    }
+
+    /// The indentation of `at`'s line if `at` is the first thing on it.
+    fn indent_of(&self, at: usize) -> Option<usize> {
+        let indent = self.line_indent(at);
+        (self.line_start(at) + indent == at).then_some(indent)
     }
 
     fn trouble(&mut self, at: usize) {
@@ -271,15 +309,30 @@ impl<'src> Lexer<'src> {
             }
         }
         for &(byte, at) in self.open.clone().iter().rev() {
-            self.diagnostics.push(
-                Diagnostic::error(
-                    "E0105",
-                    format!("unclosed `{}`", byte as char),
-                    self.span(at, at + 1),
-                )
-                .with_label("opened here and never closed")
-                .with_hint(format!("add the missing `{}`", closer_of(byte) as char)),
-            );
+            let mut diag = Diagnostic::error(
+                "E0105",
+                format!("unclosed `{}`", byte as char),
+                self.span(at, at + 1),
+            )
+            .with_label("opened here and never closed")
+            .with_hint(format!("add the missing `{}`", closer_of(byte) as char));
+            // The brace that is really missing is often an inner one, whose `}` was taken by
+            // an outer block: the indentation tells.
+            if byte == b'{'
+                && let Some((inner, closer)) = self.misindented
+                && inner > at
+            {
+                diag = diag
+                    .with_secondary(
+                        self.span(inner, inner + 1),
+                        "this `{` may be the one left open…",
+                    )
+                    .with_secondary(
+                        self.span(closer, closer + 1),
+                        "…as this `}` matches it but is indented differently",
+                    );
+            }
+            self.diagnostics.push(diag);
             // Only complaints about the end of the file are consequences of this one.
             self.trouble(self.bytes.len());
         }
@@ -293,8 +346,16 @@ impl<'src> Lexer<'src> {
 
     fn close(&mut self, byte: u8, at: usize) {
         match self.open.last().copied() {
-            Some((open, _)) if closer_of(open) == byte => {
+            Some((open, open_at)) if closer_of(open) == byte => {
                 self.open.pop();
+                if open == b'{'
+                    && self.misindented.is_none()
+                    && self
+                        .indent_of(at)
+                        .is_some_and(|indent| indent != self.line_indent(open_at))
+                {
+                    self.misindented = Some((open_at, at));
+                }
             }
             Some((open, open_at)) => {
                 self.diagnostics.push(

@@ -34,13 +34,14 @@ pub fn render_text(db: &SourceDb, diags: &[Diagnostic], color: bool) -> String {
 /// All diagnostics as a JSON array of
 /// `{file, line, column, end_line, end_column, severity, code, message, hint}`.
 pub fn render_json(db: &SourceDb, diags: &[Diagnostic]) -> Value {
+    let mut lines = LineIndex::new(db);
     Value::Array(
         diags
             .iter()
             .map(|d| {
                 let span = d.primary.span;
-                let (line, column) = db.line_col(span.file, span.start);
-                let (end_line, end_column) = db.line_col(span.file, span.end);
+                let (line, column) = lines.line_col(span.file, span.start);
+                let (end_line, end_column) = lines.line_col(span.file, span.end);
                 json!({
                     "file": db.name(span.file),
                     "line": line,
@@ -55,6 +56,47 @@ pub fn render_json(db: &SourceDb, diags: &[Diagnostic]) -> Value {
             })
             .collect(),
     )
+}
+
+/// `SourceDb::line_col` with each file's line starts computed once, so many diagnostics
+/// in a big file cost a binary search each instead of a scan.
+struct LineIndex<'db> {
+    db: &'db SourceDb,
+    starts: Vec<Option<Vec<usize>>>,
+}
+
+impl<'db> LineIndex<'db> {
+    fn new(db: &'db SourceDb) -> LineIndex<'db> {
+        LineIndex {
+            db,
+            starts: Vec::new(),
+        }
+    }
+
+    /// 1-based line and column (in characters) of a byte offset.
+    fn line_col(&mut self, file: FileId, offset: u32) -> (usize, usize) {
+        let text = self.db.text(file);
+        let idx = file.0 as usize;
+        if self.starts.len() <= idx {
+            self.starts.resize_with(idx + 1, || None);
+        }
+        let Some(slot) = self.starts.get_mut(idx) else {
+            return self.db.line_col(file, offset);
+        };
+        let starts = slot.get_or_insert_with(|| crate::compile::line_starts_of(text));
+        let mut at = (offset as usize).min(text.len());
+        while !text.is_char_boundary(at) {
+            at -= 1;
+        }
+        let line = starts.partition_point(|&start| start <= at);
+        let line_start = line
+            .checked_sub(1)
+            .and_then(|i| starts.get(i))
+            .copied()
+            .unwrap_or(0);
+        let column = text.get(line_start..at).map_or(0, |s| s.chars().count()) + 1;
+        (line.max(1), column)
+    }
 }
 
 fn severity_word(severity: Severity) -> &'static str {

@@ -291,8 +291,43 @@ fn many_distinct_unknown_names_check_quickly() {
     );
     let started = std::time::Instant::now();
     let (_, compiled) = compile(&text);
-    let unknown = compiled.diagnostics.iter().filter(|d| d.code == "E0207").count();
+    let unknown = compiled
+        .diagnostics
+        .iter()
+        .filter(|d| d.code == "E0207")
+        .count();
     assert_eq!(unknown, 800);
     // Generous: the suggestion budget keeps this well under a second even unoptimised.
-    assert!(started.elapsed().as_secs() < 20, "took {:?}", started.elapsed());
+    assert!(
+        started.elapsed().as_secs() < 20,
+        "took {:?}",
+        started.elapsed()
+    );
+}
+
+#[test]
+fn json_positions_match_source_db() {
+    let text = "use test::cell;\n\n// ßü\nproblem p: cell {\n  objects { ä: robt; b: prt; }\n  goal { at(ä, nowhere); }\n}\n";
+    let (db, compiled) = compile(text);
+    let json = lang::render_json(&db, &compiled.diagnostics);
+    assert_eq!(
+        json.as_array().map(Vec::len),
+        Some(compiled.diagnostics.len())
+    );
+    for (d, j) in compiled
+        .diagnostics
+        .iter()
+        .zip(json.as_array().into_iter().flatten())
+    {
+        let (line, column) = db.line_col(d.primary.span.file, d.primary.span.start);
+        let (end_line, end_column) = db.line_col(d.primary.span.file, d.primary.span.end);
+        assert_eq!(
+            (j["line"].as_u64(), j["column"].as_u64()),
+            (Some(line as u64), Some(column as u64))
+        );
+        assert_eq!(
+            (j["end_line"].as_u64(), j["end_column"].as_u64()),
+            (Some(end_line as u64), Some(end_column as u64))
+        );
+    }
 }

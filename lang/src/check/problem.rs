@@ -13,7 +13,7 @@ use crate::prelude::{AttrRule, AttrShape};
 use crate::span::Span;
 
 use super::Ctx;
-use super::domain::{CheckedDomain, signature};
+use super::domain::{CheckedDomain, plural, signature};
 
 pub(crate) fn check_problem(
     ctx: &mut Ctx<'_>,
@@ -296,7 +296,7 @@ fn check_attrs(
 fn shape_text(shape: AttrShape) -> String {
     match shape {
         AttrShape::Number => "a number".to_string(),
-        AttrShape::List(n) => format!("a list of {n} numbers"),
+        AttrShape::List(n) => format!("a list of {}", plural(n, "number")),
     }
 }
 
@@ -306,7 +306,7 @@ fn shape_mismatch(shape: AttrShape, value: &model::Value) -> Option<String> {
         (AttrShape::Number, model::Value::Number(_)) => None,
         (AttrShape::List(n), model::Value::List(v)) if v.len() == n => None,
         (AttrShape::Number | AttrShape::List(_), model::Value::List(v)) => {
-            Some(format!("a list of {} numbers", v.len()))
+            Some(format!("a list of {}", plural(v.len(), "number")))
         }
         (AttrShape::List(_), model::Value::Number(_)) => Some("a number".to_string()),
     }
