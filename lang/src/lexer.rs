@@ -524,7 +524,12 @@ impl<'src> Lexer<'src> {
                     self.span(start, self.pos),
                 )
                 .with_label("not part of the language")
-                .with_hint("names start with a letter or `_`; comments are `//` or `/* */`"),
+                .with_hint(match c {
+                    '=' => "attributes are written `name: value`; comparisons are `==` and `!=`",
+                    '"' | '\'' => "`.asm` has no strings: quoted text belongs inside a `do` block",
+                    '#' => "comments are `//` or `/* */`",
+                    _ => "names start with a letter or `_`; comments are `//` or `/* */`",
+                }),
             );
             return;
         }
