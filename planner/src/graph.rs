@@ -68,8 +68,6 @@ pub struct Graph<'t> {
     pub achievers: Vec<Vec<OpId>>,
     level_off: Option<usize>,
     available: Vec<OpId>,
-    resource_ids: Vec<lang::model::ObjectId>,
-    by_resource: Vec<Vec<u32>>,
     /// Some two operators share no resource, so pairs of real operators must be examined.
     pairs_possible: bool,
 }
@@ -97,18 +95,6 @@ impl<'t> Graph<'t> {
                 }
             }
         }
-        let mut resource_ids: Vec<lang::model::ObjectId> =
-            task.ops.iter().flat_map(|o| o.resources.clone()).collect();
-        resource_ids.sort_unstable();
-        resource_ids.dedup();
-        let mut by_resource: Vec<Vec<u32>> = vec![Vec::new(); resource_ids.len()];
-        for (oi, op) in task.ops.iter().enumerate() {
-            for r in &op.resources {
-                if let Ok(ri) = resource_ids.binary_search(r) {
-                    by_resource[ri].push(oi as u32);
-                }
-            }
-        }
         let common = task.ops.first().map_or(Vec::new(), |first| {
             first
                 .resources
@@ -120,14 +106,12 @@ impl<'t> Graph<'t> {
         Graph {
             task,
             pairs_possible: common.is_empty() && task.ops.len() > 1,
-            resource_ids,
             levels: vec![Level { facts, nonmutex }],
             fact_level,
             op_level: vec![u32::MAX; task.ops.len()],
             achievers,
             level_off: None,
             available: Vec::new(),
-            by_resource,
         }
     }
 
@@ -278,49 +262,44 @@ impl<'t> Graph<'t> {
                 compat.push(c);
             }
         }
-        // Pairs of real operators that may run together (only across different resources).
+        // Pairs of real operators that may run together: for each fact an operator adds, only
+        // the facts still mutex with it are looked at, through their achievers.
         if self.pairs_possible {
-            let n_av = self.available.len();
             let mut av_index = vec![u32::MAX; task.ops.len()];
             for (k, &o) in self.available.iter().enumerate() {
                 av_index[o.idx()] = k as u32;
             }
-            let mut blocked = vec![u32::MAX; n_av];
-            #[allow(clippy::needless_range_loop)]
-            for k1 in 0..n_av {
+            let mut partners = BitSet::new(n);
+            for (k1, &o1) in self.available.iter().enumerate() {
                 if k1.is_multiple_of(256) {
                     budget.check()?;
                 }
-                let o1 = self.available[k1];
                 let op1 = task.op(o1);
-                let mut n_blocked = 0usize;
-                for r in &op1.resources {
-                    if let Ok(ri) = self.resource_ids.binary_search(r) {
-                        for &o in &self.by_resource[ri] {
-                            let k = av_index[o as usize];
-                            if k != u32::MAX && blocked[k as usize] != k1 as u32 {
-                                blocked[k as usize] = k1 as u32;
-                                n_blocked += 1;
+                let Some(c1) = compat.get(k1) else { continue };
+                for a in &op1.add {
+                    for ((w, f), (pm, wr)) in partners
+                        .words_mut()
+                        .iter_mut()
+                        .zip(facts.words())
+                        .zip(prev.nonmutex.row(a.idx()).iter().zip(witness.row(a.idx())))
+                    {
+                        *w = f & !pm & !wr;
+                    }
+                    for q in partners.iter() {
+                        for &o2 in &self.achievers[q] {
+                            if o2 == o1 || av_index[o2.idx()] == u32::MAX {
+                                continue;
                             }
-                        }
-                    }
-                }
-                if n_blocked >= n_av {
-                    continue;
-                }
-                let c1 = &compat[k1];
-                for k2 in (k1 + 1)..n_av {
-                    if blocked[k2] == k1 as u32 {
-                        continue;
-                    }
-                    let op2 = task.op(self.available[k2]);
-                    let fits = op2.pre.iter().all(|p| c1.contains(p.idx()))
-                        && !op2.add.iter().any(|a| op1.del.contains(a))
-                        && !op1.conflicts_with(op2);
-                    if fits {
-                        for a in &op1.add {
-                            for b in &op2.add {
-                                witness.set(a.idx(), b.idx());
+                            let op2 = task.op(o2);
+                            let fits = op2.pre.iter().all(|p| c1.contains(p.idx()))
+                                && !op2.add.iter().any(|x| op1.del.contains(x))
+                                && !op1.conflicts_with(op2);
+                            if fits {
+                                for x in &op1.add {
+                                    for y in &op2.add {
+                                        witness.set(x.idx(), y.idx());
+                                    }
+                                }
                             }
                         }
                     }

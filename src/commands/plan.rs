@@ -62,11 +62,13 @@ pub fn run(args: &PlanArgs, color: bool) -> u8 {
         );
         return exit::USAGE;
     }
-    if args.json {
-        println!("{}", to_json(&db, &program, &task, &outcome, &stats));
+    let text = if args.json {
+        format!("{}\n", to_json(&db, &program, &task, &outcome, &stats))
     } else {
-        print_text(&db, &program, &task, &outcome, &stats, color);
-    }
+        report_text(&db, &program, &task, &outcome, &stats, color)
+    };
+    // A closed pipe (`| head`) is not an error worth a panic.
+    let _ = std::io::stdout().lock().write_all(text.as_bytes());
     match outcome {
         Outcome::Solved { .. } => exit::OK,
         Outcome::Unsolvable { .. } => exit::UNSOLVABLE,
@@ -170,45 +172,36 @@ fn write_ipc(path: &Path, program: &Program, task: &Task, plan: &Plan) -> std::i
     std::fs::write(path, ipc_text(program, task, plan))
 }
 
-fn print_text(
-    db: &SourceDb,
-    program: &Program,
-    task: &Task,
-    outcome: &Outcome,
-    stats: &planner::Stats,
-    color: bool,
-) {
+/// The human report for stdout; the diagnostic or limit message goes to stderr here.
+fn report_text(db: &SourceDb, program: &Program, task: &Task, outcome: &Outcome, stats: &planner::Stats, color: bool) -> String {
+    let mut out = String::new();
     match outcome {
-        Outcome::Solved {
-            plan,
-            engine,
-            optimal,
-            ..
-        } => {
+        Outcome::Solved { plan, engine, optimal, .. } => {
             let proof = if *optimal {
                 "the step count is proven optimal"
             } else {
                 "the step count is not proven optimal"
             };
-            println!(
-                "plan: {} steps, {} actions (engine {}; {proof})",
+            out.push_str(&format!(
+                "plan: {} steps, {} actions (engine {}; {proof})\n",
                 plan.steps.len(),
                 plan.n_actions(),
                 engine.name()
-            );
-            print!("{}", planner::render_plan(program, task, plan));
+            ));
+            out.push_str(&planner::render_plan(program, task, plan));
         }
         Outcome::Unsolvable { why, .. } => {
             let d = planner::outcome_diagnostic(program, task, why);
             eprint!("{}", lang::render_text(db, &[d], color));
-            println!("no plan: {}", planner::render_why(program, task, why));
+            out.push_str(&format!("no plan: {}\n", planner::render_why(program, task, why)));
         }
         Outcome::LimitReached { limit, .. } => {
             eprintln!("error: {}", limit_text(limit));
         }
     }
-    println!();
-    print!("{}", planner::render_stats(stats));
+    out.push('\n');
+    out.push_str(&planner::render_stats(stats));
+    out
 }
 
 fn limit_text(limit: &planner::Limit) -> String {

@@ -1,1 +1,118 @@
-//! CLI tests: plan.
+//! CLI tests: `asmplan plan` — readable steps, proofs of optimality and of "no plan", JSON,
+//! the IPC plan file and its overwrite guard, limits and exit codes.
+
+use crate::support::{asmplan, code, stderr, stdout};
+
+#[test]
+fn frame_prints_eight_proven_optimal_steps() {
+    let o = asmplan(&["plan", "examples/frame.asm"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.starts_with("plan: 8 steps, 8 actions (engine graphplan; the step count is proven optimal)\n"), "{out}");
+    assert_eq!(out.lines().filter(|l| l.starts_with("step ")).count(), 8, "{out}");
+    assert!(out.contains("WeldCorner90(arm, "), "{out}");
+    assert!(out.contains("\ngrounded       32 operators"), "{out}");
+    assert!(out.contains("\nsearch         "), "{out}");
+}
+
+#[test]
+fn two_arms_run_in_parallel() {
+    let o = asmplan(&["plan", "examples/two_arms.asm"]);
+    assert_eq!(code(&o), 0);
+    assert!(stdout(&o).starts_with("plan: 8 steps, 16 actions"), "{}", stdout(&o));
+}
+
+#[test]
+fn unreachable_goal_is_exit_3_with_a_diagnostic_on_the_goal() {
+    let o = asmplan(&["plan", "examples/no_plan_unreachable.asm"]);
+    assert_eq!(code(&o), 3);
+    let err = stderr(&o);
+    assert!(err.contains("E0601") && err.contains("corner90(tube1, tube2)"), "{err}");
+    assert!(err.contains("no_plan_unreachable.asm:19:9"), "{err}");
+    assert!(stdout(&o).starts_with("no plan: no action can ever make this goal true: corner90(tube1, tube2)"));
+}
+
+#[test]
+fn conflicting_goals_are_exit_3_naming_both() {
+    let o = asmplan(&["plan", "examples/no_plan_conflict.asm"]);
+    assert_eq!(code(&o), 3);
+    let out = stdout(&o);
+    assert!(out.contains("corner90(tube1, tube2), corner90(tube1, tube3)"), "{out}");
+    assert!(stderr(&o).contains("E0603"));
+}
+
+#[test]
+fn json_has_the_steps_and_the_engine() {
+    let o = asmplan(&["plan", "examples/kitting.asm", "--json"]);
+    assert_eq!(code(&o), 0);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
+    assert_eq!(v["outcome"], "solved");
+    assert_eq!(v["engine"], "graphplan");
+    assert_eq!(v["optimal"], true);
+    assert_eq!(v["n_steps"], 6);
+    assert_eq!(v["steps"][0][0]["action"], "Mount");
+    assert!(v["stats"]["operators"].as_u64().is_some());
+}
+
+#[test]
+fn json_for_no_plan_carries_the_diagnostic() {
+    let o = asmplan(&["plan", "examples/no_plan_unreachable.asm", "--json"]);
+    assert_eq!(code(&o), 3);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
+    assert_eq!(v["outcome"], "unsolvable");
+    assert!(v["reason"].as_str().unwrap().contains("corner90(tube1, tube2)"));
+}
+
+#[test]
+fn output_writes_ipc_and_refuses_to_overwrite() {
+    let dir = std::env::temp_dir().join(format!("asmplan-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("frame.plan");
+    let _ = std::fs::remove_file(&file);
+    let path = file.to_str().unwrap();
+    let o = asmplan(&["plan", "examples/frame.asm", "-o", path]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let text = std::fs::read_to_string(&file).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 9, "{text}");
+    assert!(lines[0].starts_with("(PickAndPlace arm tray "), "{text}");
+    assert_eq!(lines[8], "; 8 steps, 8 actions");
+    let again = asmplan(&["plan", "examples/frame.asm", "-o", path]);
+    assert_eq!(code(&again), 2);
+    assert!(stderr(&again).contains("--force"));
+    let forced = asmplan(&["plan", "examples/frame.asm", "-o", path, "--force"]);
+    assert_eq!(code(&forced), 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn max_steps_below_the_optimum_is_a_limit() {
+    let o = asmplan(&["plan", "examples/frame.asm", "--engine", "graphplan", "--max-steps", "5"]);
+    assert_eq!(code(&o), 4, "{}", stdout(&o));
+    assert!(stderr(&o).contains("no plan within 5 steps"), "{}", stderr(&o));
+}
+
+#[test]
+fn the_ff_engine_says_it_is_not_optimal() {
+    let o = asmplan(&["plan", "examples/frame.asm", "--engine", "ff"]);
+    assert_eq!(code(&o), 0);
+    assert!(stdout(&o).contains("(engine ff; the step count is not proven optimal)"), "{}", stdout(&o));
+}
+
+#[test]
+fn bad_flag_values_are_usage_errors() {
+    let o = asmplan(&["plan", "examples/frame.asm", "--timeout", "-1"]);
+    assert_eq!(code(&o), 2);
+    let o = asmplan(&["plan", "examples/frame.asm", "--engine", "ff", "--optimal"]);
+    assert_eq!(code(&o), 2);
+    assert!(stderr(&o).contains("--optimal"));
+    let o = asmplan(&["plan", "examples/missing.asm"]);
+    assert_eq!(code(&o), 2);
+}
+
+#[test]
+fn pddl_input_plans_too() {
+    let o = asmplan(&["plan", "tests/pddl/ferry/domain.pddl", "tests/pddl/ferry/prob01.pddl"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(stdout(&o).starts_with("plan: "), "{}", stdout(&o));
+}
