@@ -145,26 +145,19 @@ fn with_spinner<T>(f: impl FnOnce() -> T) -> T {
     out
 }
 
-/// The plan in IPC format: one `(action arg…)` per line, steps in order.
+/// The plan in IPC format: one `(action arg…)` per line, steps in order, with the names the
+/// PDDL export uses, ending in the `; cost = N (unit cost)` line that PDDL tools expect.
 pub fn ipc_text(program: &Program, task: &Task, plan: &Plan) -> String {
+    let names = lang::pddl::Names::new(program);
     let mut out = String::new();
     for step in &plan.steps {
         for &o in step {
             let op = task.op(o);
-            let mut line = format!("({}", program.domain.action(op.action).name);
-            for a in &op.args {
-                line.push(' ');
-                line.push_str(&program.problem.object(*a).name);
-            }
-            line.push_str(")\n");
-            out.push_str(&line);
+            out.push_str(&names.plan_line(op.action, &op.args));
+            out.push('\n');
         }
     }
-    out.push_str(&format!(
-        "; {} steps, {} actions\n",
-        plan.steps.len(),
-        plan.n_actions()
-    ));
+    out.push_str(&format!("; cost = {} (unit cost)\n", plan.n_actions()));
     out
 }
 

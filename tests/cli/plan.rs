@@ -75,8 +75,8 @@ fn output_writes_ipc_and_refuses_to_overwrite() {
     let text = std::fs::read_to_string(&file).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 9, "{text}");
-    assert!(lines[0].starts_with("(PickAndPlace arm tray "), "{text}");
-    assert_eq!(lines[8], "; 8 steps, 8 actions");
+    assert!(lines[0].to_lowercase().starts_with("(pickandplace arm tray "), "{text}");
+    assert_eq!(lines[8], "; cost = 8 (unit cost)");
     let again = asmplan(&["plan", "examples/frame.asm", "-o", path]);
     assert_eq!(code(&again), 2);
     assert!(stderr(&again).contains("--force"));
