@@ -6,7 +6,7 @@ use crate::config::SimConfig;
 use crate::error::SetupError;
 use crate::kinematics::{self, ArmDims, Joints, LinkFrames};
 use crate::layout::{
-    FastenerGeom, JAW_OPEN_GAP, JAW_THICK, Layout, PAD_HALF, PAD_OFFSET, PAD_TOP, PlanPose,
+    FastenerGeom, JAW_OPEN_GAP, JAW_THICK, Layout, PAD_HALF, PAD_OFFSET, PAD_TOP, PlanPose, RAIL_EDGE,
     RobotGeom, Start, TRAY_TOP, TubeGeom,
 };
 use crate::physics::{
@@ -165,11 +165,12 @@ impl Cell {
                 n * c.pitch / 2.0 + 10.0,
                 TRAY_TOP / 2.0,
             )
-            .translation(Vector::new(
-                c.at[0] as f32,
-                c.at[1] as f32,
-                (TRAY_TOP / 2.0) as f32,
-            ))
+            .position(to_pose(&iso_xy(
+                c.at[0] + c.shift * c.yaw.cos(),
+                c.at[1] + c.shift * c.yaw.sin(),
+                TRAY_TOP / 2.0,
+                c.yaw,
+            )))
             .friction(0.7)
             .collision_groups(groups(G_STATIC))
             .user_data(Part::Tray(i as u32).encode())
@@ -194,20 +195,20 @@ impl Cell {
                 f.angle_deg.to_radians(),
             );
             let pads = w.insert_body(RigidBodyBuilder::fixed().pose(to_pose(&frame)));
-            // Narrow pads: the jaws float above them, clear of tubes lying nearby.
-            let pad_half_w = 0.8 * size;
             for s in [-1.0, 1.0] {
-                let pad = cuboid(PAD_HALF, pad_half_w, PAD_TOP / 2.0)
-                    .translation(Vector::new(
-                        (s * PAD_OFFSET) as f32,
-                        0.0,
-                        (PAD_TOP / 2.0) as f32,
-                    ))
-                    .friction(0.7)
-                    .collision_groups(groups(G_STATIC))
-                    .user_data(Part::Pad(i as u32).encode())
-                    .build();
-                w.insert_collider(pad, Some(pads));
+                for side in [-1.0, 1.0] {
+                    let rail = cuboid(PAD_HALF, 2.0, PAD_TOP / 2.0)
+                        .translation(Vector::new(
+                            (s * PAD_OFFSET) as f32,
+                            (side * (RAIL_EDGE + 2.0)) as f32,
+                            (PAD_TOP / 2.0) as f32,
+                        ))
+                        .friction(0.7)
+                        .collision_groups(groups(G_STATIC))
+                        .user_data(Part::Pad(i as u32).encode())
+                        .build();
+                    w.insert_collider(rail, Some(pads));
+                }
             }
             let jaw_h = 1.3 * size;
             let mut jaws = Vec::new();

@@ -14,8 +14,11 @@ use stdlib::{Handle, Kind, SceneSpec};
 
 /// Height of the tray's bottom plate above the table top, mm.
 pub const TRAY_TOP: f64 = 10.0;
-/// Height of a clamp's cradle pads above the table top, mm.
+/// Height of a clamp's cradle above the table top, mm: the top of its rails.
 pub const PAD_TOP: f64 = 40.0;
+/// Each cradle pad is two rails; a tube rests on their inner top edges, this far either side of
+/// the clamp's axis (a V-like cradle: a straight assembly cannot roll off it), mm.
+pub const RAIL_EDGE: f64 = 7.0;
 /// Distance of each of a clamp's two pads from its centre along its axis, mm.
 pub const PAD_OFFSET: f64 = 70.0;
 /// Half length of a pad (and its jaws) along the clamp axis, mm.
@@ -43,6 +46,10 @@ pub struct ContainerGeom {
     /// Tubes laid in this container at the start, in slot order.
     pub slots: Vec<Handle>,
     pub pitch: f64,
+    /// Direction of the tubes lying in it (0: along x), radians.
+    pub yaw: f64,
+    /// How far the row is shifted along the tubes' axis from `at` to clear nearby fixtures, mm.
+    pub shift: f64,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -155,6 +162,8 @@ impl Layout {
                             at: [at[0], at[1]],
                             slots: Vec::new(),
                             pitch: 0.0,
+                            yaw: 0.0,
+                            shift: 0.0,
                         });
                     }
                 }
@@ -208,6 +217,7 @@ impl Layout {
             }
         }
         layout.place_tubes(spec, &mut problems);
+        layout.arrange_trays(&mut problems);
         layout.check_faults(spec, config, &mut problems);
         if problems.is_empty() {
             Ok(layout)
@@ -259,6 +269,55 @@ impl Layout {
         }
     }
 
+    /// Lay each tray's row along x, centred on `at`, unless it would cross a fixture (its seated
+    /// tube, cradle or open jaws, with room for the fingers); then try it shifted along its axis by
+    /// 25 or 50 mm, then along y the same way. No room at all is a setup error.
+    fn arrange_trays(&mut self, problems: &mut Vec<String>) {
+        let longest = self.tubes.iter().map(|t| t.length).fold(0.0, f64::max);
+        let size = self.tubes.iter().map(|t| t.radius).fold(0.0, f64::max);
+        let mut keep_out = Vec::new();
+        for f in &self.fasteners {
+            let a = f.angle_deg.to_radians();
+            keep_out.push(Rect::new(f.actual_at, a, longest / 2.0, size));
+            for s in [-1.0, 1.0] {
+                let c = [f.actual_at[0] + s * PAD_OFFSET * a.cos(), f.actual_at[1] + s * PAD_OFFSET * a.sin()];
+                keep_out.push(Rect::new(c, a, PAD_HALF, size + JAW_OPEN_GAP + JAW_THICK));
+            }
+        }
+        for ci in 0..self.containers.len() {
+            let mut chosen = None;
+            'search: for yaw in [0.0, std::f64::consts::FRAC_PI_2] {
+                for shift in [0.0, -25.0, 25.0, -50.0, 50.0] {
+                    let mut c = self.containers[ci].clone();
+                    c.yaw = yaw;
+                    c.shift = shift;
+                    let clear = (0..c.slots.len()).all(|k| {
+                        let t = self.tube(c.slots[k]);
+                        let (len, r) = t.map_or((longest, size), |t| (t.length, t.radius));
+                        let p = self.slot_pose(&c, k, r);
+                        let row = Rect::new([p.centre[0], p.centre[1]], yaw, len / 2.0 + 5.0, r + 20.0);
+                        keep_out.iter().all(|k| !row.overlaps(k))
+                    });
+                    if clear {
+                        chosen = Some((yaw, shift));
+                        break 'search;
+                    }
+                }
+            }
+            match chosen {
+                Some((yaw, shift)) => {
+                    self.containers[ci].yaw = yaw;
+                    self.containers[ci].shift = shift;
+                }
+                None => problems.push(format!(
+                    "container `{}`: no room to lay its {} tube(s) side by side clear of the fasteners near it",
+                    self.containers[ci].name,
+                    self.containers[ci].slots.len()
+                )),
+            }
+        }
+    }
+
     fn check_faults(&self, spec: &SceneSpec, config: &SimConfig, problems: &mut Vec<String>) {
         use crate::config::Fault;
         for fault in &config.faults {
@@ -299,17 +358,30 @@ impl Layout {
     /// Where a tube lies in slot `slot` of container `c`.
     pub fn slot_pose(&self, c: &ContainerGeom, slot: usize, radius: f64) -> PlanPose {
         let n = c.slots.len().max(1) as f64;
-        let y = c.at[1] + (slot as f64 - (n - 1.0) / 2.0) * c.pitch;
+        let across = (slot as f64 - (n - 1.0) / 2.0) * c.pitch;
+        let (dx, dy) = (c.yaw.cos(), c.yaw.sin());
         PlanPose {
-            centre: [c.at[0], y, TRAY_TOP + radius],
-            yaw: 0.0,
+            centre: [
+                c.at[0] + dx * c.shift - dy * across,
+                c.at[1] + dy * c.shift + dx * across,
+                TRAY_TOP + radius,
+            ],
+            yaw: c.yaw,
         }
     }
 
+    }
+
+/// Height of the axis of a tube of `radius` resting on a cradle's rails.
+pub fn seat_height(radius: f64) -> f64 {
+    PAD_TOP + (radius * radius - RAIL_EDGE * RAIL_EDGE).max(0.0).sqrt()
+}
+
+impl Layout {
     /// Where a tube of `radius` lies when clamped in fastener `f` as the program believes it.
     pub fn seat_pose(f: &FastenerGeom, radius: f64) -> PlanPose {
         PlanPose {
-            centre: [f.at[0], f.at[1], PAD_TOP + radius],
+            centre: [f.at[0], f.at[1], seat_height(radius)],
             yaw: f.angle_deg.to_radians(),
         }
     }
@@ -335,5 +407,39 @@ impl Layout {
             return ([-500.0, -500.0], [500.0, 500.0]);
         }
         (lo, hi)
+    }
+}
+
+/// A rectangle on the table plan: centre, direction of its length, half length, half width.
+#[derive(Clone, Copy, Debug)]
+struct Rect {
+    c: [f64; 2],
+    u: [f64; 2],
+    hl: f64,
+    hw: f64,
+}
+
+impl Rect {
+    fn new(c: [f64; 2], yaw: f64, hl: f64, hw: f64) -> Rect {
+        Rect {
+            c,
+            u: [yaw.cos(), yaw.sin()],
+            hl,
+            hw,
+        }
+    }
+
+    /// Half extent of the rectangle projected on unit axis `n`.
+    fn radius_on(&self, n: [f64; 2]) -> f64 {
+        let v = [-self.u[1], self.u[0]];
+        self.hl * (self.u[0] * n[0] + self.u[1] * n[1]).abs() + self.hw * (v[0] * n[0] + v[1] * n[1]).abs()
+    }
+
+    /// Separating-axis test.
+    fn overlaps(&self, o: &Rect) -> bool {
+        let d = [o.c[0] - self.c[0], o.c[1] - self.c[1]];
+        [self.u, [-self.u[1], self.u[0]], o.u, [-o.u[1], o.u[0]]]
+            .iter()
+            .all(|n| (d[0] * n[0] + d[1] * n[1]).abs() < self.radius_on(*n) + o.radius_on(*n))
     }
 }

@@ -16,6 +16,7 @@ pub mod physics;
 pub mod report;
 mod robot;
 mod script;
+mod svg;
 
 pub use cell::Cell;
 pub use config::{Fault, SimConfig};

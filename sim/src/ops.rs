@@ -23,6 +23,9 @@ const APPROACH: f64 = 70.0;
 const RELEASE_DROP: f64 = 0.3;
 /// Fingers "touch" a tube within this distance, mm.
 const TOUCH: f64 = 0.5;
+/// A closed jaw stands this far from the tube's side: it locates the tube without wedging a
+/// welded assembly held by several clamps, mm.
+const JAW_CLEARANCE: f64 = 0.25;
 
 impl Cell {
     fn place_name(&self, h: Handle) -> String {
@@ -347,7 +350,7 @@ impl Cell {
                 d.norm() < 40.0
             })
         });
-        let gap = inside.map_or(size - 4.0, |i| self.tubes[i].geom.radius + 0.05);
+        let gap = inside.map_or(size - 4.0, |i| self.tubes[i].geom.radius + JAW_CLEARANCE);
         self.move_jaws(ci, gap)?;
         self.wait(0.05)?;
         self.clamps[ci].closed = true;
