@@ -24,6 +24,21 @@ pub fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Stats) -> 
         }
         s
     };
+    // Independent goal groups first, each on its own small sub-task.
+    match crate::agenda::plan_by_groups(task, budget) {
+        Ok(Some((seq, groups))) => {
+            stats.attempts.push((
+                Engine::Ff,
+                format!("goal agenda: {groups} independent goal groups"),
+            ));
+            return finish(task, seq, &h, stats, t0);
+        }
+        Ok(None) => {}
+        Err(l) => {
+            stats.attempts.push((Engine::Ff, format!("stopped: {l:?}")));
+            return limit(l, stats);
+        }
+    }
     let ehc = hill_climb(task, &mut h, &start, budget);
     let result = match ehc {
         Ok(Some(seq)) => Ok(Some(seq)),
@@ -66,10 +81,29 @@ pub fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Stats) -> 
             )
         }
         Err(l) => {
+            stats.nodes += h.evals;
+            stats.phase("ff", t0);
             stats.attempts.push((Engine::Ff, format!("stopped: {l:?}")));
             limit(l, stats)
         }
     }
+}
+
+fn finish(task: &Task, seq: Vec<OpId>, h: &Relaxed, stats: &mut Stats, t0: Instant) -> Outcome {
+    stats.nodes += h.evals;
+    stats.phase("ff", t0);
+    let t1 = Instant::now();
+    let plan = pack(task, &seq);
+    stats.phase("pack", t1);
+    stats.attempts.push((
+        Engine::Ff,
+        format!(
+            "{} actions packed into {} steps",
+            seq.len(),
+            plan.steps.len()
+        ),
+    ));
+    solved(plan, Engine::Ff, false, stats)
 }
 
 /// The relaxed planning graph, with scratch space reused across evaluations.
@@ -261,7 +295,7 @@ fn goal_reached(task: &Task, s: &BitSet) -> bool {
 }
 
 /// Enforced hill climbing with helpful actions: `Ok(None)` when it stalls.
-fn hill_climb(
+pub(crate) fn hill_climb(
     task: &Task,
     h: &mut Relaxed,
     start: &BitSet,
@@ -314,7 +348,7 @@ fn hill_climb(
 
 /// Greedy best-first search on h_FF over all applicable operators, helpful ones first.
 /// Complete: `Ok(None)` means every reachable live state was expanded.
-fn best_first(
+pub(crate) fn best_first(
     task: &Task,
     h: &mut Relaxed,
     start: &BitSet,

@@ -4,6 +4,7 @@
 
 #![deny(clippy::unwrap_used, clippy::expect_used)]
 
+mod agenda;
 pub mod bfs;
 mod bits;
 mod budget;
