@@ -190,20 +190,45 @@ pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, Grou
     let mut raw: Vec<RawOp> = Vec::new();
     // The sizes of the fluent tables each action was last joined against: unchanged ⇒ skip.
     let mut last_sizes: Vec<Option<Vec<usize>>> = vec![None; dom.actions.len()];
+    let mut cursors: Vec<Vec<(usize, usize)>> = vec![Vec::new(); dom.actions.len()];
     loop {
         let before = raw.len();
         for (ai, action) in dom.actions.iter().enumerate() {
             let action_id = ActionId(ai as u32);
-            let sizes: Vec<usize> = action
+            // Count, per fluent precondition, the reached tuples its types admit (tables only
+            // grow, so a cursor per atom suffices): an action whose counts did not change
+            // would find nothing new.
+            let fluent_atoms: Vec<&lang::model::Atom> = action
                 .pre
                 .iter()
                 .filter_map(|c| match c {
-                    Condition::Lit(l) if l.positive && fluent[l.atom.pred.idx()] => {
-                        Some(reached[l.atom.pred.idx()].len())
-                    }
+                    Condition::Lit(l) if l.positive && fluent[l.atom.pred.idx()] => Some(&l.atom),
                     Condition::Lit(_) | Condition::Eq { .. } => None,
                 })
                 .collect();
+            if cursors[ai].len() != fluent_atoms.len() {
+                cursors[ai] = vec![(0, 0); fluent_atoms.len()];
+            }
+            for (atom, (cur, count)) in fluent_atoms.iter().zip(cursors[ai].iter_mut()) {
+                let table = &reached[atom.pred.idx()];
+                for t in table.tuples.get(*cur..).unwrap_or(&[]) {
+                    let fits = atom.args.iter().zip(t).all(|(term, o)| match *term {
+                        Term::Object(c) => c == *o,
+                        Term::Param(p) => action
+                            .params
+                            .get(p as usize)
+                            .and_then(|par| type_members.get(par.ty.idx()))
+                            .and_then(|m| m.get(o.idx()))
+                            .copied()
+                            .unwrap_or(false),
+                    });
+                    if fits {
+                        *count += 1;
+                    }
+                }
+                *cur = table.len();
+            }
+            let sizes: Vec<usize> = cursors[ai].iter().map(|c| c.1).collect();
             if last_sizes[ai].as_ref() == Some(&sizes) {
                 continue;
             }
