@@ -10,9 +10,9 @@ use chumsky::span::SimpleSpan;
 use crate::diagnostic::Diagnostic;
 use crate::span::{FileId, Span};
 
-/// Deepest bracket nesting accepted. The grammar needs four levels; the limit keeps the
+/// Deepest bracket nesting accepted. The grammar needs four levels (`do` bodies are one token); the limit keeps the
 /// parser's recursive recovery far from the stack's end on hostile input.
-pub const MAX_DEPTH: usize = 64;
+pub const MAX_DEPTH: usize = 16;
 
 /// Reserved words. They cannot be used as names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -517,19 +517,38 @@ impl<'src> Lexer<'src> {
         };
         if !is_ident_start(c) {
             self.pos += c.len_utf8();
+            // A run of stray characters is one mistake, reported once.
+            let mut count = 1;
+            while let Some(next) = self.current_char() {
+                if next.is_whitespace()
+                    || is_ident_start(next)
+                    || "{}()[];,:!=/.-+0123456789".contains(next)
+                {
+                    break;
+                }
+                self.pos += next.len_utf8();
+                count += 1;
+            }
+            let message = match count {
+                1 => format!("unexpected character `{}`", c.escape_debug()),
+                _ => format!(
+                    "unexpected characters `{}`",
+                    self.text.get(start..self.pos).unwrap_or("").escape_debug()
+                ),
+            };
             self.diagnostics.push(
-                Diagnostic::error(
-                    "E0101",
-                    format!("unexpected character `{}`", c.escape_debug()),
-                    self.span(start, self.pos),
-                )
-                .with_label("not part of the language")
-                .with_hint(match c {
-                    '=' => "attributes are written `name: value`; comparisons are `==` and `!=`",
-                    '"' | '\'' => "`.asm` has no strings: quoted text belongs inside a `do` block",
-                    '#' => "comments are `//` or `/* */`",
-                    _ => "names start with a letter or `_`; comments are `//` or `/* */`",
-                }),
+                Diagnostic::error("E0101", message, self.span(start, self.pos))
+                    .with_label("not part of the language")
+                    .with_hint(match c {
+                        '=' => {
+                            "attributes are written `name: value`; comparisons are `==` and `!=`"
+                        }
+                        '"' | '\'' => {
+                            "`.asm` has no strings: quoted text belongs inside a `do` block"
+                        }
+                        '#' => "comments are `//` or `/* */`",
+                        _ => "names start with a letter or `_`; comments are `//` or `/* */`",
+                    }),
             );
             return;
         }
