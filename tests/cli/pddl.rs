@@ -284,3 +284,31 @@ fn ipc_plans_are_read_by_fast_downward_and_match_the_exported_names() {
     }
     let _ = fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn corpus_problems_written_and_read_back_ground_to_the_same_task() {
+    let corpus = root().join("tests/pddl");
+    let cases = [
+        ("gripper", "prob02.pddl"),
+        ("logistics", "problogistics-5-0.pddl"),
+        ("blocksworld", "prob06.pddl"),
+        ("miconic", "prob04.pddl"),
+        ("ferry", "prob04.pddl"),
+    ];
+    for (dir, prob) in cases {
+        let domain = fs::read_to_string(corpus.join(dir).join("domain.pddl")).expect("domain");
+        let problem = fs::read_to_string(corpus.join(dir).join(prob)).expect("problem");
+        let first = read_pddl(&domain, &problem);
+        let (d, p) = lang::pddl::write(&first);
+        let second = read_pddl(&d, &p);
+        let (a, b) = (task_strings(&first), task_strings(&second));
+        assert!(
+            a.iter().filter(|s| s.starts_with("op ")).count() > 3,
+            "{dir}/{prob} grounds to operators"
+        );
+        assert_eq!(
+            a, b,
+            "{dir}/{prob}: PDDL and its rewrite ground differently"
+        );
+    }
+}
