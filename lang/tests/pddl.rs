@@ -629,3 +629,13 @@ fn deep_nesting_is_an_error_not_a_stack_overflow() {
         &out[..out.len().min(400)]
     );
 }
+
+#[test]
+fn an_action_field_given_twice_is_an_error() {
+    let domain = TINY_DOMAIN.replace(":effect (and", ":precondition (q ?x) :effect (and");
+    let out = check_diagnostics(&domain, TINY_PROBLEM);
+    assert!(
+        out.starts_with("E0412 d2:52 field `:precondition` is defined twice"),
+        "{out}"
+    );
+}

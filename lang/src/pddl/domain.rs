@@ -241,7 +241,12 @@ impl Reader {
             match key.word().filter(|k| k.starts_with(':')) {
                 Some(k) => match items.get(i + 1) {
                     Some(v) if v.word().is_none_or(|w| !w.starts_with(':')) => {
-                        fields.push((k, v));
+                        if let Some((_, first)) = fields.iter().find(|(f, _)| *f == k) {
+                            let first = first.span();
+                            self.duplicate("field", k, key.span(), first);
+                        } else {
+                            fields.push((k, v));
+                        }
                         i += 2;
                     }
                     _ => {
