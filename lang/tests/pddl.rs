@@ -639,3 +639,59 @@ fn an_action_field_given_twice_is_an_error() {
         "{out}"
     );
 }
+
+#[test]
+fn mangled_corpus_files_never_panic() {
+    let dir = corpus_dir().join("ferry");
+    let domain = std::fs::read_to_string(dir.join("domain.pddl")).expect("domain");
+    let problem = std::fs::read_to_string(dir.join("prob03.pddl")).expect("problem");
+    let pieces = [
+        "(", ")", "?", ":", "-", " ", "either", "(not", "(and", "é", ";", "\n", "(:action",
+    ];
+    let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = move |n: usize| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 33) as usize) % n.max(1)
+    };
+    let mut errors = 0;
+    for round in 0..300 {
+        let mut d: Vec<char> = domain.chars().collect();
+        let mut p: Vec<char> = problem.chars().collect();
+        for _ in 0..1 + round % 4 {
+            let target = if next(2) == 0 { &mut d } else { &mut p };
+            let at = next(target.len());
+            match next(3) {
+                0 if !target.is_empty() => {
+                    target.remove(at);
+                }
+                1 => {
+                    let piece = pieces[next(pieces.len())];
+                    for (k, c) in piece.chars().enumerate() {
+                        target.insert(at + k, c);
+                    }
+                }
+                _ => target.truncate(at),
+            }
+        }
+        let (d, p): (String, String) = (d.into_iter().collect(), p.into_iter().collect());
+        let mut db = SourceDb::new();
+        let di = db.add("d.pddl", d);
+        let pi = db.add("p.pddl", p);
+        let (program, diags) = pddl::read(&db, di, pi);
+        assert_eq!(program.is_some(), !has_errors(&diags));
+        for x in &diags {
+            let text_len = db.text(x.primary.span.file).len() as u32;
+            assert!(
+                x.primary.span.start <= x.primary.span.end && x.primary.span.end <= text_len,
+                "{x:?}"
+            );
+        }
+        errors += usize::from(has_errors(&diags));
+    }
+    assert!(
+        errors > 100,
+        "most mangled files are wrong ({errors} of 300)"
+    );
+}
