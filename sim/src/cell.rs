@@ -6,8 +6,8 @@ use crate::config::SimConfig;
 use crate::error::SetupError;
 use crate::kinematics::{self, ArmDims, Joints, LinkFrames};
 use crate::layout::{
-    FastenerGeom, JAW_OPEN_GAP, JAW_THICK, Layout, PAD_HALF, PAD_OFFSET, PAD_TOP, PlanPose, RAIL_EDGE,
-    RobotGeom, Start, TRAY_TOP, TubeGeom,
+    FastenerGeom, JAW_OPEN_GAP, JAW_THICK, Layout, PAD_HALF, PAD_OFFSET, PAD_TOP, PlanPose,
+    RAIL_EDGE, RobotGeom, Start, TRAY_TOP, TubeGeom,
 };
 use crate::physics::{
     G_ARM, G_FINGER, G_JAW, G_STATIC, G_TUBE, Part, Phys, from_pose, groups, to_pose,
@@ -85,6 +85,8 @@ pub struct Cell {
     pub welds: Vec<WeldRecord>,
     pub failure: Option<Failure>,
     pub(crate) slip_armed: Vec<usize>,
+    /// Welds that are multibody joints (tube indices).
+    pub(crate) joined: Vec<(usize, usize)>,
 }
 
 fn iso_xy(x: f64, y: f64, z: f64, yaw: f64) -> Isometry3<f64> {
@@ -127,6 +129,7 @@ impl Cell {
             welds: Vec::new(),
             failure: None,
             slip_armed: Vec::new(),
+            joined: Vec::new(),
         };
         cell.build_static();
         cell.build_clamps();

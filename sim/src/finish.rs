@@ -169,22 +169,11 @@ impl Cell {
     /// Lift each welded assembly by its first tube; every tube of it must rise with it.
     fn lift_test(&mut self) -> Result<Vec<(String, f64)>, String> {
         let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
-        let welded: Vec<usize> = (0..self.tubes.len())
-            .filter(|&i| {
-                let n = &self.tubes[i].geom.name;
-                self.welds.iter().any(|w| &w.a == n || &w.b == n)
-            })
-            .collect();
-        for &i in &welded {
-            let Some(body) = self.tube_body(i) else {
-                continue;
-            };
-            let key = welded
-                .iter()
-                .copied()
-                .find(|&j| self.tube_body(j) == Some(body))
-                .unwrap_or(i);
-            groups.entry(key).or_default().push(i);
+        for i in 0..self.tubes.len() {
+            let g = self.weld_group(i);
+            if g.len() > 1 {
+                groups.insert(g[0], g);
+            }
         }
         let mut lifted = Vec::new();
         for (first, members) in groups {

@@ -269,9 +269,10 @@ impl Layout {
         }
     }
 
-    /// Lay each tray's row along x, centred on `at`, unless it would cross a fixture (its seated
-    /// tube, cradle or open jaws, with room for the fingers); then try it shifted along its axis by
-    /// 25 or 50 mm, then along y the same way. No room at all is a setup error.
+    /// Lay each tray's row along x, centred on `at`, unless a tube (with 3 mm to spare) or the
+    /// fingers around its middle would cross a fixture (its seated tube, cradle or open jaws);
+    /// then try the row shifted along its axis by 25, 50 or 75 mm, then along y the same way.
+    /// No room at all is a setup error.
     fn arrange_trays(&mut self, problems: &mut Vec<String>) {
         let longest = self.tubes.iter().map(|t| t.length).fold(0.0, f64::max);
         let size = self.tubes.iter().map(|t| t.radius).fold(0.0, f64::max);
@@ -280,14 +281,17 @@ impl Layout {
             let a = f.angle_deg.to_radians();
             keep_out.push(Rect::new(f.actual_at, a, longest / 2.0, size));
             for s in [-1.0, 1.0] {
-                let c = [f.actual_at[0] + s * PAD_OFFSET * a.cos(), f.actual_at[1] + s * PAD_OFFSET * a.sin()];
+                let c = [
+                    f.actual_at[0] + s * PAD_OFFSET * a.cos(),
+                    f.actual_at[1] + s * PAD_OFFSET * a.sin(),
+                ];
                 keep_out.push(Rect::new(c, a, PAD_HALF, size + JAW_OPEN_GAP + JAW_THICK));
             }
         }
         for ci in 0..self.containers.len() {
             let mut chosen = None;
             'search: for yaw in [0.0, std::f64::consts::FRAC_PI_2] {
-                for shift in [0.0, -25.0, 25.0, -50.0, 50.0] {
+                for shift in [0.0, -25.0, 25.0, -50.0, 50.0, -75.0, 75.0] {
                     let mut c = self.containers[ci].clone();
                     c.yaw = yaw;
                     c.shift = shift;
@@ -295,8 +299,12 @@ impl Layout {
                         let t = self.tube(c.slots[k]);
                         let (len, r) = t.map_or((longest, size), |t| (t.length, t.radius));
                         let p = self.slot_pose(&c, k, r);
-                        let row = Rect::new([p.centre[0], p.centre[1]], yaw, len / 2.0 + 5.0, r + 20.0);
-                        keep_out.iter().all(|k| !row.overlaps(k))
+                        let tube =
+                            Rect::new([p.centre[0], p.centre[1]], yaw, len / 2.0 + 5.0, r + 3.0);
+                        let fingers = Rect::new([p.centre[0], p.centre[1]], yaw, 45.0, r + 20.0);
+                        keep_out
+                            .iter()
+                            .all(|k| !tube.overlaps(k) && !fingers.overlaps(k))
                     });
                     if clear {
                         chosen = Some((yaw, shift));
@@ -369,8 +377,7 @@ impl Layout {
             yaw: c.yaw,
         }
     }
-
-    }
+}
 
 /// Height of the axis of a tube of `radius` resting on a cradle's rails.
 pub fn seat_height(radius: f64) -> f64 {
@@ -432,7 +439,8 @@ impl Rect {
     /// Half extent of the rectangle projected on unit axis `n`.
     fn radius_on(&self, n: [f64; 2]) -> f64 {
         let v = [-self.u[1], self.u[0]];
-        self.hl * (self.u[0] * n[0] + self.u[1] * n[1]).abs() + self.hw * (v[0] * n[0] + v[1] * n[1]).abs()
+        self.hl * (self.u[0] * n[0] + self.u[1] * n[1]).abs()
+            + self.hw * (v[0] * n[0] + v[1] * n[1]).abs()
     }
 
     /// Separating-axis test.

@@ -427,28 +427,46 @@ impl Cell {
 
     /// A weld makes two tubes one rigid body: the colliders of `b`'s body move onto `a`'s.
     /// Tubes already one body (the weld closing a frame) stay so: the loop needs no joint.
+    /// A weld is a multibody fixed joint between the two tubes' bodies (measured to hold
+    /// exactly, where an impulse joint sags). A multibody cannot close a loop: the weld that
+    /// closes a frame joins tubes already one rigid tree, so it needs no joint of its own.
     fn join_bodies(&mut self, ia: usize, ib: usize) {
         let (Some(ba), Some(bb)) = (self.tube_body(ia), self.tube_body(ib)) else {
             return;
         };
-        if ba == bb {
+        if self.weld_group(ia).contains(&ib) {
             return;
         }
         let w = &mut self.phys.world;
-        let pose_a = from_pose(w.bodies[ba].position());
-        let moving: Vec<ColliderHandle> = w.bodies[bb].colliders().to_vec();
-        for c in moving {
-            let world_pose = from_pose(w.colliders[c].position());
-            w.colliders.set_parent(c, Some(ba), &mut w.bodies);
-            if let Some(col) = w.colliders.get_mut(c) {
-                col.set_position_wrt_parent(to_pose(&(pose_a.inverse() * world_pose)));
+        let (pa, pb) = (
+            from_pose(w.bodies[ba].position()),
+            from_pose(w.bodies[bb].position()),
+        );
+        let joint = FixedJointBuilder::new()
+            .local_frame1(to_pose(&(pa.inverse() * pb)))
+            .local_frame2(Pose::IDENTITY);
+        if w.insert_multibody_joint(ba, bb, joint).is_some() {
+            self.joined.push((ia, ib));
+        }
+    }
+
+    /// The tubes welded to tube `ti`, directly or through others (smallest index first).
+    pub(crate) fn weld_group(&self, ti: usize) -> Vec<usize> {
+        let mut group = vec![ti];
+        let mut k = 0;
+        while k < group.len() {
+            let t = group[k];
+            for &(a, b) in &self.joined {
+                for (x, y) in [(a, b), (b, a)] {
+                    if x == t && !group.contains(&y) {
+                        group.push(y);
+                    }
+                }
             }
+            k += 1;
         }
-        w.remove_body(bb);
-        if let Some(body) = w.bodies.get_mut(ba) {
-            body.set_linvel(Vector::ZERO, true);
-            body.set_angvel(Vector::ZERO, true);
-        }
+        group.sort_unstable();
+        group
     }
 
     pub(crate) fn do_offset(&mut self, object: Handle, dx: f64, dy: f64) -> Result<(), String> {

@@ -6,7 +6,9 @@ use crate::report::{Report, Verdict};
 use std::fmt::Write;
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 impl Report {
@@ -19,7 +21,10 @@ impl Report {
             min = [min[0].min(b[0] - r), min[1].min(b[1] - r)];
             max = [max[0].max(b[0] + r), max[1].max(b[1] + r)];
         }
-        let (w, h) = (max[0] - min[0] + 2.0 * margin, max[1] - min[1] + 2.0 * margin + 40.0);
+        let (w, h) = (
+            max[0] - min[0] + 2.0 * margin,
+            max[1] - min[1] + 2.0 * margin + 40.0,
+        );
         let x = |v: f64| v - min[0] + margin;
         let y = |v: f64| max[1] - v + margin;
         let mut s = String::new();
@@ -108,7 +113,8 @@ impl Report {
         }
         for j in self.joints.iter().filter(|j| j.welded) {
             let goal = self.goals.iter().find(|g| {
-                g.goal.contains(&format!("({}, {})", j.a, j.b)) || g.goal.contains(&format!("({}, {})", j.b, j.a))
+                g.goal.contains(&format!("({}, {})", j.a, j.b))
+                    || g.goal.contains(&format!("({}, {})", j.b, j.a))
             });
             let colour = match goal {
                 Some(g) if g.verified => "#2e8b57",
@@ -122,12 +128,22 @@ impl Report {
                 y(j.point[1])
             );
         }
-        let missing: Vec<&str> = self.goals.iter().filter(|g| !g.verified).map(|g| g.goal.as_str()).collect();
+        let missing: Vec<&str> = self
+            .goals
+            .iter()
+            .filter(|g| !g.verified)
+            .map(|g| g.goal.as_str())
+            .collect();
         let verdict = match self.verdict {
-            Verdict::AllVerified => format!("all {} joints verified (green: goal weld found)", self.goals.len()),
+            Verdict::AllVerified => format!(
+                "all {} joints verified (green: goal weld found)",
+                self.goals.len()
+            ),
             Verdict::ExecutionFailed => format!(
                 "execution failed: {}",
-                self.failure.as_ref().map_or(String::new(), |f| f.to_string())
+                self.failure
+                    .as_ref()
+                    .map_or(String::new(), |f| f.to_string())
             ),
             Verdict::GoalsUnmet => format!("not verified: {}", missing.join(", ")),
         };
@@ -135,7 +151,11 @@ impl Report {
             s,
             r##"<text x="{margin:.0}" y="{:.0}" fill="{}">{}</text>"##,
             h - 14.0,
-            if self.all_verified() { "#2e8b57" } else { "#dc143c" },
+            if self.all_verified() {
+                "#2e8b57"
+            } else {
+                "#dc143c"
+            },
             esc(&verdict)
         );
         s.push_str("</svg>\n");
