@@ -182,8 +182,29 @@ impl Cell {
             let actual = from_pose(self.phys.world.bodies[body].position());
             let off = (actual.translation.vector - expected.translation.vector).norm();
             if off > SLIP_LIMIT {
+                let me = Part::Tube(g.tube as u32);
+                let pushers: Vec<String> = self
+                    .phys
+                    .touches(0.3)
+                    .iter()
+                    .filter_map(|t| {
+                        let other = if t.a == me {
+                            t.b
+                        } else if t.b == me {
+                            t.a
+                        } else {
+                            return None;
+                        };
+                        (!matches!(other, Part::Finger(..))).then(|| self.name_of_part(other))
+                    })
+                    .collect();
+                let by = if pushers.is_empty() {
+                    String::new()
+                } else {
+                    format!(", pushed by {}", pushers.join(" and "))
+                };
                 return Err(format!(
-                    "tube `{}` slipped out of `{}`'s gripper ({off:.1} mm from its grip)",
+                    "tube `{}` slipped out of `{}`'s gripper ({off:.1} mm from its grip{by})",
                     self.tubes[g.tube].geom.name, self.arms[ai].geom.name
                 ));
             }

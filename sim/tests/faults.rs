@@ -1,0 +1,140 @@
+//! Every injected fault is caught at the plan step it breaks, with a reason naming the culprit;
+//! a fastener out of reach fails at the first move there; missing geometry is a setup error.
+
+use sim::report::Report;
+use sim::{Fault, SimConfig, Verdict, demo, run_calls_in};
+
+fn run_with(name: &str, faults: Vec<Fault>) -> Report {
+    let ex = demo::example(name).expect("example exists");
+    run_calls_in(
+        &ex.spec,
+        &ex.calls,
+        SimConfig::default().with_faults(faults),
+    )
+    .expect("cell builds")
+}
+
+fn failure(r: &Report) -> (Option<usize>, String, String) {
+    let f = r
+        .failure
+        .as_ref()
+        .unwrap_or_else(|| panic!("expected a failure:\n{}", r.human()));
+    assert_eq!(r.verdict, Verdict::ExecutionFailed);
+    (f.step, f.command.clone(), f.reason.clone())
+}
+
+#[test]
+fn a_slipping_tube_is_caught_while_carried() {
+    let r = run_with("frame", vec![Fault::Slip("right".into())]);
+    let (step, command, reason) = failure(&r);
+    assert_eq!(step, Some(1), "right is placed in step 2: {reason}");
+    assert!(
+        command.starts_with("pick_and_place(arm, tray, f_right, right)"),
+        "{command}"
+    );
+    assert!(
+        reason.contains("`right` slipped out of `arm`'s gripper"),
+        "{reason}"
+    );
+    assert!(r.events.iter().any(|e| e.what.contains("fault injected")));
+}
+
+#[test]
+fn a_missing_tube_is_caught_at_the_grasp() {
+    let r = run_with("corner", vec![Fault::Missing("tube2".into())]);
+    let (step, command, reason) = failure(&r);
+    assert_eq!(step, Some(1), "{reason}");
+    assert!(command.contains("tube2"), "{command}");
+    assert!(
+        reason.contains("fingers closed on nothing") && reason.contains("`tube2`"),
+        "{reason}"
+    );
+}
+
+#[test]
+fn a_moved_fastener_is_caught_when_its_tube_is_set_in() {
+    let r = run_with("tee", vec![Fault::Moved("f_bar".into())]);
+    let (step, command, reason) = failure(&r);
+    assert_eq!(step, Some(1), "f_bar is filled in step 2: {reason}");
+    assert!(command.contains("f_bar"), "{command}");
+    assert!(
+        reason.contains("f_bar"),
+        "the reason names the fastener: {reason}"
+    );
+}
+
+#[test]
+fn a_fastener_out_of_reach_fails_at_the_first_move_there() {
+    let mut ex = demo::corner();
+    let f2 = ex.spec.handle("f2").expect("f2");
+    let obj = &mut ex.spec.objects[f2.idx()];
+    for (n, v) in &mut obj.attrs {
+        if n == "at" {
+            *v = vec![700.0, 400.0];
+        }
+    }
+    let r = run_calls_in(&ex.spec, &ex.calls, SimConfig::default()).expect("cell builds");
+    let (step, command, reason) = failure(&r);
+    assert_eq!(step, Some(1), "{reason}");
+    assert!(
+        command.starts_with("pick_and_place(arm, tray, f2, tube2)"),
+        "{command}"
+    );
+    assert!(
+        reason.contains("unreachable") && reason.contains("fastener `f2`"),
+        "{reason}"
+    );
+    // It failed before moving: tube2 is still in the tray.
+    let t2 = r
+        .steps
+        .last()
+        .and_then(|s| s.tubes.iter().find(|t| t.name == "tube2"))
+        .expect("state");
+    assert!(t2.status.starts_with("in tray"), "{}", t2.status);
+}
+
+#[test]
+fn missing_geometry_names_every_attribute() {
+    let mut ex = demo::corner();
+    for o in &mut ex.spec.objects {
+        if o.name == "arm" || o.name == "f1" {
+            o.attrs.retain(|(n, _)| n != "reach" && n != "angle");
+        }
+    }
+    let e = sim::Cell::new(&ex.spec, SimConfig::default())
+        .err()
+        .expect("setup error")
+        .to_string();
+    assert!(e.contains("robot `arm` needs `reach"), "{e}");
+    assert!(e.contains("fastener `f1` needs `angle"), "{e}");
+}
+
+#[test]
+fn a_fault_on_an_unknown_object_is_a_setup_error() {
+    let ex = demo::corner();
+    let e = sim::Cell::new(
+        &ex.spec,
+        SimConfig::default().with_faults(vec![Fault::Slip("f1".into())]),
+    )
+    .err()
+    .expect("setup error")
+    .to_string();
+    assert!(e.contains("no tube named `f1`"), "{e}");
+}
+
+#[test]
+fn welding_tubes_that_do_not_touch_fails() {
+    // Weld before the second tube is placed: the tubes are far apart.
+    let ex = demo::corner();
+    let mut calls = ex.calls.clone();
+    let weld = calls
+        .iter()
+        .position(|c| matches!(c, stdlib::RobotCall::Weld { .. }))
+        .expect("weld");
+    let w = calls.remove(weld);
+    calls.insert(5, w);
+    let r = run_calls_in(&ex.spec, &calls, SimConfig::default()).expect("cell builds");
+    let (_, command, reason) = failure(&r);
+    assert!(command.starts_with("weld"), "{command}");
+    assert!(reason.contains("do not touch"), "{reason}");
+}
