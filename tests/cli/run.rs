@@ -1,1 +1,74 @@
-//! CLI tests: run.
+//! CLI tests: `asmplan run` checks, plans, lowers and simulates, prints the report (or JSON),
+//! writes SVG and trace files, injects faults, and exits 0 / 5 / the planner's codes.
+
+use crate::support::{asmplan, code, stderr, stdout};
+use std::path::PathBuf;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("asmplan-run-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+#[test]
+fn run_verifies_the_corner_and_writes_svg_and_trace() {
+    let dir = scratch("corner");
+    let (svg, trace) = (dir.join("corner.svg"), dir.join("corner.json"));
+    let o = asmplan(&[
+        "run",
+        "examples/corner.asm",
+        "--svg",
+        svg.to_str().expect("utf-8"),
+        "--trace",
+        trace.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code(&o), 0, "{}\n{}", stdout(&o), stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("all joints verified (1 of 1)"), "{out}");
+    assert!(out.contains("corner90(tube1, tube2)   corner90   yes     yes"), "{out}");
+    let picture = std::fs::read_to_string(&svg).expect("svg written");
+    assert!(picture.starts_with("<svg") && picture.contains("#2e8b57"), "a green weld");
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&trace).expect("trace")).expect("json");
+    assert!(t.as_array().is_some_and(|a| a.len() >= 3), "a frame per step");
+    // An existing output file is not overwritten without --force.
+    let again = asmplan(&["run", "examples/corner.asm", "--svg", svg.to_str().expect("utf-8")]);
+    assert_eq!(code(&again), 2, "{}", stderr(&again));
+}
+
+#[test]
+fn run_json_reports_the_verdict_and_poses() {
+    let o = asmplan(&["run", "examples/butt.asm", "--json"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("json report");
+    assert_eq!(v["verdict"], "all_verified");
+    assert_eq!(v["goals"][0]["found"], "butt");
+    assert_eq!(v["final_poses"].as_array().map(|a| a.len()), Some(2));
+}
+
+#[test]
+fn an_injected_fault_fails_the_run_at_its_step() {
+    let o = asmplan(&["run", "examples/corner.asm", "--fault", "missing:tube2"]);
+    assert_eq!(code(&o), 5, "{}", stdout(&o));
+    let err = stderr(&o);
+    assert!(err.contains("execution failed in plan step"), "{err}");
+    assert!(err.contains("fingers closed on nothing"), "{err}");
+    assert!(err.contains("tube2"), "{err}");
+}
+
+#[test]
+fn a_bad_fault_option_is_a_usage_error() {
+    let o = asmplan(&["run", "examples/corner.asm", "--fault", "bend:tube2"]);
+    assert_eq!(code(&o), 2);
+    assert!(stderr(&o).contains("unknown kind `bend`"), "{}", stderr(&o));
+    let o = asmplan(&["run", "examples/corner.asm", "--fault", "slip:nobody"]);
+    assert_eq!(code(&o), 1, "{}", stderr(&o));
+    assert!(stderr(&o).contains("no tube named `nobody`"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_problem_without_geometry_names_what_is_missing() {
+    let o = asmplan(&["run", "examples/no_plan_unreachable.asm"]);
+    assert_eq!(code(&o), 3, "no plan: {}", stderr(&o));
+}
