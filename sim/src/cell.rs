@@ -246,7 +246,7 @@ impl Cell {
             f.angle_deg.to_radians(),
         );
         let axial = if k < 2 { -PAD_OFFSET } else { PAD_OFFSET };
-        let side = if k % 2 == 0 { -1.0 } else { 1.0 };
+        let side = if k.is_multiple_of(2) { -1.0 } else { 1.0 };
         let jaw_h = 1.3 * clamp.size;
         frame
             * Translation3::new(

@@ -111,7 +111,14 @@ impl Plan {
                         step: self.step,
                         robot,
                     },
-                    other => other,
+                    other @ (RobotCall::PickAndPlace { .. }
+                    | RobotCall::OffsetX { .. }
+                    | RobotCall::OffsetY { .. }
+                    | RobotCall::Open { .. }
+                    | RobotCall::Close { .. }
+                    | RobotCall::Weld { .. }
+                    | RobotCall::BeginStep(_)
+                    | RobotCall::EndStep(_)) => other,
                 });
             }
         }

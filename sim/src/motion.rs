@@ -99,7 +99,7 @@ impl Cell {
         self.phys.step();
         self.steps += 1;
         self.time = self.steps as f64 * self.config.dt;
-        if self.config.trace_every > 0 && self.steps % self.config.trace_every == 0 {
+        if self.config.trace_every > 0 && self.steps.is_multiple_of(self.config.trace_every) {
             self.record_trace();
         }
         self.watch()

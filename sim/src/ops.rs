@@ -48,7 +48,7 @@ impl Cell {
         if let Some(c) = self.layout.container(place) {
             let slot = match t.start {
                 Start::Container { container, slot } if container == place => slot,
-                _ => c.slots.len(),
+                Start::Container { .. } | Start::Fastener(_) => c.slots.len(),
             };
             return Ok(self.layout.slot_pose(c, slot, t.radius));
         }

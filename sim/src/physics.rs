@@ -55,9 +55,7 @@ pub const G_ARM: Group = Group::GROUP_4;
 pub const G_FINGER: Group = Group::GROUP_5;
 
 pub fn groups(of: Group) -> InteractionGroups {
-    let filter = if of == G_STATIC {
-        G_TUBE | G_ARM | G_FINGER
-    } else if of == G_JAW {
+    let filter = if of == G_STATIC || of == G_JAW {
         G_TUBE | G_ARM | G_FINGER
     } else if of == G_TUBE {
         G_STATIC | G_JAW | G_TUBE | G_ARM | G_FINGER
