@@ -97,7 +97,7 @@ def main():
                     continue
                 wd = os.path.join(args.out, "pp-" + label)
                 os.makedirs(wd, exist_ok=True)
-                r = run([pyperplan, "-s", "gbf", "-H", "hff", domain, pddl], min(args.timeout, 120), wd)
+                r = run([pyperplan, "-s", "gbf", "-H", "hff", domain, pddl], min(args.timeout, 60), wd)
                 row["pyperplan"] = r + (plan_length("pyperplan", r[3], wd),)
         rows.append(row)
         print(label, {k: (v[0], round(v[1], 2) if v[1] else None, round(v[2]) if v[2] else None, v[4] if len(v) > 4 else "")
