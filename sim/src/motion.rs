@@ -128,7 +128,7 @@ impl Cell {
 
     /// The watchdog: penetration, arm collisions, fingers knocking parts, held tubes slipping.
     fn watch(&mut self) -> Result<(), String> {
-        for t in self.phys.touches(0.3) {
+        for t in self.phys.touches(0.3, self.config.max_penetration) {
             if t.dist < -self.config.max_penetration {
                 return Err(format!(
                     "{} and {} interpenetrate by {:.1} mm (more than {:.1} mm)",
@@ -185,7 +185,7 @@ impl Cell {
                 let me = Part::Tube(g.tube as u32);
                 let pushers: Vec<String> = self
                     .phys
-                    .touches(0.3)
+                    .touches(0.3, 0.0)
                     .iter()
                     .filter_map(|t| {
                         let other = if t.a == me {

@@ -136,7 +136,9 @@ impl Phys {
     /// Every collider pair in contact (within `within` mm), sorted for determinism. The narrow
     /// phase nominates the pairs (its cached distances may be stale by the recycle distance);
     /// the distance reported is measured exactly on the current poses.
-    pub fn touches(&self, within: f64) -> Vec<Touch> {
+    /// Pairs of passive parts (no arm link or finger) are only measured when the cache says
+    /// they may interpenetrate by more than `deep` mm (less the recycle slack).
+    pub fn touches(&self, within: f64, deep: f64) -> Vec<Touch> {
         let cols = &self.world.colliders;
         let mut out = Vec::new();
         for pair in self.world.narrow_phase.contact_pairs() {
@@ -152,6 +154,15 @@ impl Phys {
             let (Some(c1), Some(c2)) = (cols.get(pair.collider1), cols.get(pair.collider2)) else {
                 continue;
             };
+            let active = |c: &Collider| {
+                matches!(
+                    Part::decode(c.user_data),
+                    Some(Part::Link(..) | Part::Finger(..))
+                )
+            };
+            if !active(c1) && !active(c2) && min > -deep + 1.5 {
+                continue;
+            }
             let exact = rapier3d::parry::query::contact(
                 c1.position(),
                 c1.shape(),
