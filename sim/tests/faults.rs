@@ -14,6 +14,13 @@ fn run_with(name: &str, faults: Vec<Fault>) -> Report {
     .expect("cell builds")
 }
 
+fn setup_error(r: Result<sim::Cell, sim::SetupError>) -> String {
+    match r {
+        Ok(_) => panic!("expected a setup error"),
+        Err(e) => e.to_string(),
+    }
+}
+
 fn failure(r: &Report) -> (Option<usize>, String, String) {
     let f = r
         .failure
@@ -101,10 +108,7 @@ fn missing_geometry_names_every_attribute() {
             o.attrs.retain(|(n, _)| n != "reach" && n != "angle");
         }
     }
-    let e = sim::Cell::new(&ex.spec, SimConfig::default())
-        .err()
-        .expect("setup error")
-        .to_string();
+    let e = setup_error(sim::Cell::new(&ex.spec, SimConfig::default()));
     assert!(e.contains("robot `arm` needs `reach"), "{e}");
     assert!(e.contains("fastener `f1` needs `angle"), "{e}");
 }
@@ -112,13 +116,10 @@ fn missing_geometry_names_every_attribute() {
 #[test]
 fn a_fault_on_an_unknown_object_is_a_setup_error() {
     let ex = demo::corner();
-    let e = sim::Cell::new(
+    let e = setup_error(sim::Cell::new(
         &ex.spec,
         SimConfig::default().with_faults(vec![Fault::Slip("f1".into())]),
-    )
-    .err()
-    .expect("setup error")
-    .to_string();
+    ));
     assert!(e.contains("no tube named `f1`"), "{e}");
 }
 

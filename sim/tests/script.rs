@@ -20,9 +20,7 @@ fn the_lowered_corner_program_is_verified() {
 
 #[test]
 fn a_script_that_does_not_compile_is_a_setup_error() {
-    let e = run_script("begin_step(0", SimConfig::default())
-        .err()
-        .expect("setup error");
+    let e = run_script("begin_step(0", SimConfig::default()).expect_err("setup error");
     assert!(
         e.to_string().contains("scene") || e.to_string().contains("compile"),
         "{e}"
