@@ -13,7 +13,10 @@ fn refuse_overwrite(path: &Option<std::path::PathBuf>, force: bool) -> Result<()
         && p.exists()
         && !force
     {
-        eprintln!("error: {} exists; pass --force to overwrite it", p.display());
+        eprintln!(
+            "error: {} exists; pass --force to overwrite it",
+            p.display()
+        );
         return Err(exit::USAGE);
     }
     Ok(())
@@ -144,8 +147,15 @@ fn run_inner(args: &RunArgs, color: bool) -> Result<u8, u8> {
                 .join(" ")
         });
         match action {
-            Some(a) => eprintln!("error: {name}: execution failed in plan step {} {a}: {}", f.step.map_or(0, |s| s + 1), f.reason),
-            None => eprintln!("error: {name}: execution failed at {}: {}", f.command, f.reason),
+            Some(a) => eprintln!(
+                "error: {name}: execution failed in plan step {} {a}: {}",
+                f.step.map_or(0, |s| s + 1),
+                f.reason
+            ),
+            None => eprintln!(
+                "error: {name}: execution failed at {}: {}",
+                f.command, f.reason
+            ),
         }
         return Ok(exit::EXEC_FAILED);
     }

@@ -26,14 +26,28 @@ fn run_verifies_the_corner_and_writes_svg_and_trace() {
     assert_eq!(code(&o), 0, "{}\n{}", stdout(&o), stderr(&o));
     let out = stdout(&o);
     assert!(out.contains("all joints verified (1 of 1)"), "{out}");
-    assert!(out.contains("corner90(tube1, tube2)   corner90   yes     yes"), "{out}");
+    assert!(
+        out.contains("corner90(tube1, tube2)   corner90   yes     yes"),
+        "{out}"
+    );
     let picture = std::fs::read_to_string(&svg).expect("svg written");
-    assert!(picture.starts_with("<svg") && picture.contains("#2e8b57"), "a green weld");
+    assert!(
+        picture.starts_with("<svg") && picture.contains("#2e8b57"),
+        "a green weld"
+    );
     let t: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&trace).expect("trace")).expect("json");
-    assert!(t.as_array().is_some_and(|a| a.len() >= 3), "a frame per step");
+    assert!(
+        t.as_array().is_some_and(|a| a.len() >= 3),
+        "a frame per step"
+    );
     // An existing output file is not overwritten without --force.
-    let again = asmplan(&["run", "examples/corner.asm", "--svg", svg.to_str().expect("utf-8")]);
+    let again = asmplan(&[
+        "run",
+        "examples/corner.asm",
+        "--svg",
+        svg.to_str().expect("utf-8"),
+    ]);
     assert_eq!(code(&again), 2, "{}", stderr(&again));
 }
 
@@ -64,7 +78,11 @@ fn a_bad_fault_option_is_a_usage_error() {
     assert!(stderr(&o).contains("unknown kind `bend`"), "{}", stderr(&o));
     let o = asmplan(&["run", "examples/corner.asm", "--fault", "slip:nobody"]);
     assert_eq!(code(&o), 1, "{}", stderr(&o));
-    assert!(stderr(&o).contains("no tube named `nobody`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no tube named `nobody`"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
