@@ -23,10 +23,17 @@ def fd_driver():
 def run(cmd, timeout, cwd):
     """Runs cmd under /usr/bin/time -v; returns (status, seconds, peak MiB, stdout)."""
     t0 = time.time()
+    # A session of its own, so that a timeout kills the planner's whole process tree (FD's
+    # driver and pyperplan would otherwise go on running and skew every later figure).
+    p = subprocess.Popen(["/usr/bin/time", "-v"] + cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True, start_new_session=True)
     try:
-        p = subprocess.run(["/usr/bin/time", "-v"] + cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+        out, err = p.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(p.pid, 9)
+        p.communicate()
         return ("timeout", timeout, None, "")
+    p.stdout, p.stderr = out, err
     wall = time.time() - t0
     m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", p.stderr)
     mem = int(m.group(1)) / 1024 if m else None
