@@ -161,7 +161,7 @@ impl Session {
             // The physics cell when the problem has geometry, else the symbolic recording robot.
             self.live_robot = Some(match sim::Cell::new(&scene, sim::SimConfig::default()) {
                 Ok(cell) => LiveRobot::Physics(Box::new(cell)),
-                Err(_) => LiveRobot::Symbolic(stdlib::RecordingRobot::new(&scene)),
+                Err(_) => LiveRobot::Symbolic(Box::new(stdlib::RecordingRobot::new(&scene))),
             });
         }
         let Some(live) = self.live_robot.as_mut() else {
@@ -177,7 +177,7 @@ impl Session {
             }
             LiveRobot::Symbolic(robot) => {
                 let before = robot.render().lines().count();
-                let r = stdlib::runtime::run(&script, robot, &scene, &limits);
+                let r = stdlib::runtime::run(&script, robot.as_mut(), &scene, &limits);
                 let calls: Vec<String> = robot
                     .render()
                     .lines()
@@ -209,5 +209,5 @@ impl Session {
 /// The robot `:rhai` drives: the physics cell, or the symbolic one for a cell without geometry.
 pub enum LiveRobot {
     Physics(Box<sim::Cell>),
-    Symbolic(stdlib::RecordingRobot),
+    Symbolic(Box<stdlib::RecordingRobot>),
 }
