@@ -157,7 +157,11 @@ fn rhai_calls_reach_the_live_robot() {
     let r = s.eval_line(":rhai pick_and_place(object(\"arm\"), object(\"tray\"), object(\"f_bottom\"), object(\"bottom\"))");
     assert!(!r.text.contains("error"), "{}", r.text);
     let r = s.eval_line(":rhai weld(bottom, left)");
-    assert!(r.text.contains("error"), "wrong arity is an error: {}", r.text);
+    assert!(
+        r.text.contains("error"),
+        "wrong arity is an error: {}",
+        r.text
+    );
     let r = s.eval_line(":rhai frobnicate(1)");
     assert!(r.text.contains("error"), "{}", r.text);
 }
