@@ -20,9 +20,37 @@ pub(crate) struct CheckedDomain {
     pub pred_used: Vec<bool>,
     /// The declared type of every action parameter (for "objects no action can take").
     pub param_types: Vec<TypeId>,
+    /// For each type, itself and all its supertypes (cycles already cut).
+    supertypes: Vec<Vec<TypeId>>,
 }
 
 impl CheckedDomain {
+    /// `sub` is `sup` or a subtype of it; a table lookup instead of a walk.
+    pub(crate) fn fits(&self, sub: TypeId, sup: TypeId) -> bool {
+        match self.supertypes.get(sub.idx()) {
+            Some(chain) => chain.contains(&sup),
+            None => self.model.is_subtype(sub, sup),
+        }
+    }
+
+    fn compute_supertypes(&mut self) {
+        let types = &self.model.types;
+        self.supertypes = (0..types.len())
+            .map(|start| {
+                let mut chain = vec![TypeId(start as u32)];
+                let mut at = start;
+                while let Some(parent) = types.get(at).and_then(|t| t.parents.first()) {
+                    if chain.contains(parent) {
+                        break;
+                    }
+                    chain.push(*parent);
+                    at = parent.idx();
+                }
+                chain
+            })
+            .collect();
+    }
+
     pub(crate) fn type_id(&self, name: &str) -> Option<TypeId> {
         self.type_index.get(name).copied()
     }
@@ -132,8 +160,10 @@ pub(crate) fn check_domain(ctx: &mut Ctx<'_>, d: &ast::Domain, warn: bool) -> Ch
         pred_index: HashMap::new(),
         pred_used: Vec::new(),
         param_types: Vec::new(),
+        supertypes: Vec::new(),
     };
     declare_types(ctx, &mut checked, d);
+    checked.compute_supertypes();
     declare_preds(ctx, &mut checked, d);
     for action in &d.actions {
         if let Some(first) = checked.model.action_named(&action.name.name) {
@@ -445,7 +475,7 @@ fn compare_types(
         return;
     };
     let model = &checked.model;
-    if model.is_subtype(lp.ty, rp.ty) || model.is_subtype(rp.ty, lp.ty) {
+    if checked.fits(lp.ty, rp.ty) || checked.fits(rp.ty, lp.ty) {
         return;
     }
     let outcome = if equal { "never holds" } else { "always holds" };
@@ -551,7 +581,7 @@ fn schema_literal(
         let Some(param) = scope.params.get(index as usize) else {
             continue;
         };
-        if !checked.model.is_subtype(param.ty, want) {
+        if !checked.fits(param.ty, want) {
             let model = &checked.model;
             ctx.error(
                 Diagnostic::error(

@@ -160,7 +160,7 @@ impl Ground<'_> {
             let Some(object) = self.objects.get(id.idx()) else {
                 continue;
             };
-            if !checked.model.is_subtype(object.ty, want) {
+            if !checked.fits(object.ty, want) {
                 let model = &checked.model;
                 ctx.error(
                     Diagnostic::error(
@@ -223,11 +223,7 @@ fn check_attrs(
 ) -> IndexMap<String, (model::Value, Span)> {
     let applicable: Vec<&AttrRule> = rules
         .iter()
-        .filter(|r| {
-            checked
-                .type_id(r.ty)
-                .is_some_and(|rt| checked.model.is_subtype(ty, rt))
-        })
+        .filter(|r| checked.type_id(r.ty).is_some_and(|rt| checked.fits(ty, rt)))
         .collect();
     let ty_name = checked.model.ty(ty).name.as_str();
     let mut values: IndexMap<String, (model::Value, Span)> = IndexMap::new();
@@ -319,7 +315,7 @@ fn warn_untouchable_objects(ctx: &mut Ctx<'_>, checked: &CheckedDomain, objects:
         let takes = checked
             .param_types
             .iter()
-            .any(|&p| checked.model.is_subtype(object.ty, p));
+            .any(|&p| checked.fits(object.ty, p));
         // Objects of an unknown type were given `object`; the error says enough.
         if takes || object.ty == TypeId(0) || reported.contains(&object.ty) {
             continue;
