@@ -86,7 +86,22 @@ fn a_bad_fault_option_is_a_usage_error() {
 }
 
 #[test]
-fn a_problem_without_geometry_names_what_is_missing() {
+fn a_problem_without_a_plan_exits_with_the_planners_code() {
     let o = asmplan(&["run", "examples/no_plan_unreachable.asm"]);
     assert_eq!(code(&o), 3, "no plan: {}", stderr(&o));
+}
+
+#[test]
+fn missing_geometry_is_named() {
+    let dir = scratch("nogeom");
+    let src = std::fs::read_to_string(crate::support::root().join("examples/corner.asm"))
+        .expect("example");
+    let stripped = src.replace(", reach: 900", "").replace(", angle: 90", "");
+    let file = dir.join("corner.asm");
+    std::fs::write(&file, stripped).expect("write");
+    let o = asmplan(&["run", file.to_str().expect("utf-8")]);
+    assert_eq!(code(&o), 1, "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("robot `arm` needs `reach"), "{err}");
+    assert!(err.contains("fastener `f2` needs `angle"), "{err}");
 }
