@@ -166,10 +166,22 @@ fn write_ipc(path: &Path, program: &Program, task: &Task, plan: &Plan) -> std::i
 }
 
 /// The human report for stdout; the diagnostic or limit message goes to stderr here.
-fn report_text(db: &SourceDb, program: &Program, task: &Task, outcome: &Outcome, stats: &planner::Stats, color: bool) -> String {
+fn report_text(
+    db: &SourceDb,
+    program: &Program,
+    task: &Task,
+    outcome: &Outcome,
+    stats: &planner::Stats,
+    color: bool,
+) -> String {
     let mut out = String::new();
     match outcome {
-        Outcome::Solved { plan, engine, optimal, .. } => {
+        Outcome::Solved {
+            plan,
+            engine,
+            optimal,
+            ..
+        } => {
             let proof = if *optimal {
                 "the step count is proven optimal"
             } else {
@@ -186,7 +198,10 @@ fn report_text(db: &SourceDb, program: &Program, task: &Task, outcome: &Outcome,
         Outcome::Unsolvable { why, .. } => {
             let d = planner::outcome_diagnostic(program, task, why);
             eprint!("{}", lang::render_text(db, &[d], color));
-            out.push_str(&format!("no plan: {}\n", planner::render_why(program, task, why)));
+            out.push_str(&format!(
+                "no plan: {}\n",
+                planner::render_why(program, task, why)
+            ));
         }
         Outcome::LimitReached { limit, .. } => {
             eprintln!("error: {}", limit_text(limit));

@@ -8,8 +8,17 @@ fn frame_prints_eight_proven_optimal_steps() {
     let o = asmplan(&["plan", "examples/frame.asm"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let out = stdout(&o);
-    assert!(out.starts_with("plan: 8 steps, 8 actions (engine graphplan; the step count is proven optimal)\n"), "{out}");
-    assert_eq!(out.lines().filter(|l| l.starts_with("step ")).count(), 8, "{out}");
+    assert!(
+        out.starts_with(
+            "plan: 8 steps, 8 actions (engine graphplan; the step count is proven optimal)\n"
+        ),
+        "{out}"
+    );
+    assert_eq!(
+        out.lines().filter(|l| l.starts_with("step ")).count(),
+        8,
+        "{out}"
+    );
     assert!(out.contains("WeldCorner90(arm, "), "{out}");
     assert!(out.contains("\ngrounded       32 operators"), "{out}");
     assert!(out.contains("\nsearch         "), "{out}");
@@ -19,7 +28,11 @@ fn frame_prints_eight_proven_optimal_steps() {
 fn two_arms_run_in_parallel() {
     let o = asmplan(&["plan", "examples/two_arms.asm"]);
     assert_eq!(code(&o), 0);
-    assert!(stdout(&o).starts_with("plan: 8 steps, 16 actions"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).starts_with("plan: 8 steps, 16 actions"),
+        "{}",
+        stdout(&o)
+    );
 }
 
 #[test]
@@ -27,9 +40,15 @@ fn unreachable_goal_is_exit_3_with_a_diagnostic_on_the_goal() {
     let o = asmplan(&["plan", "examples/no_plan_unreachable.asm"]);
     assert_eq!(code(&o), 3);
     let err = stderr(&o);
-    assert!(err.contains("E0601") && err.contains("corner90(tube1, tube2)"), "{err}");
+    assert!(
+        err.contains("E0601") && err.contains("corner90(tube1, tube2)"),
+        "{err}"
+    );
     assert!(err.contains("no_plan_unreachable.asm:19:9"), "{err}");
-    assert!(stdout(&o).starts_with("no plan: no action can ever make this goal true: corner90(tube1, tube2)"));
+    assert!(
+        stdout(&o)
+            .starts_with("no plan: no action can ever make this goal true: corner90(tube1, tube2)")
+    );
 }
 
 #[test]
@@ -37,7 +56,10 @@ fn conflicting_goals_are_exit_3_naming_both() {
     let o = asmplan(&["plan", "examples/no_plan_conflict.asm"]);
     assert_eq!(code(&o), 3);
     let out = stdout(&o);
-    assert!(out.contains("corner90(tube1, tube2), corner90(tube1, tube3)"), "{out}");
+    assert!(
+        out.contains("corner90(tube1, tube2), corner90(tube1, tube3)"),
+        "{out}"
+    );
     assert!(stderr(&o).contains("E0603"));
 }
 
@@ -60,7 +82,12 @@ fn json_for_no_plan_carries_the_diagnostic() {
     assert_eq!(code(&o), 3);
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
     assert_eq!(v["outcome"], "unsolvable");
-    assert!(v["reason"].as_str().unwrap().contains("corner90(tube1, tube2)"));
+    assert!(
+        v["reason"]
+            .as_str()
+            .unwrap()
+            .contains("corner90(tube1, tube2)")
+    );
 }
 
 #[test]
@@ -75,7 +102,12 @@ fn output_writes_ipc_and_refuses_to_overwrite() {
     let text = std::fs::read_to_string(&file).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 9, "{text}");
-    assert!(lines[0].to_lowercase().starts_with("(pickandplace arm tray "), "{text}");
+    assert!(
+        lines[0]
+            .to_lowercase()
+            .starts_with("(pickandplace arm tray "),
+        "{text}"
+    );
     assert_eq!(lines[8], "; cost = 8 (unit cost)");
     let again = asmplan(&["plan", "examples/frame.asm", "-o", path]);
     assert_eq!(code(&again), 2);
@@ -87,16 +119,31 @@ fn output_writes_ipc_and_refuses_to_overwrite() {
 
 #[test]
 fn max_steps_below_the_optimum_is_a_limit() {
-    let o = asmplan(&["plan", "examples/frame.asm", "--engine", "graphplan", "--max-steps", "5"]);
+    let o = asmplan(&[
+        "plan",
+        "examples/frame.asm",
+        "--engine",
+        "graphplan",
+        "--max-steps",
+        "5",
+    ]);
     assert_eq!(code(&o), 4, "{}", stdout(&o));
-    assert!(stderr(&o).contains("no plan within 5 steps"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no plan within 5 steps"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn the_ff_engine_says_it_is_not_optimal() {
     let o = asmplan(&["plan", "examples/frame.asm", "--engine", "ff"]);
     assert_eq!(code(&o), 0);
-    assert!(stdout(&o).contains("(engine ff; the step count is not proven optimal)"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("(engine ff; the step count is not proven optimal)"),
+        "{}",
+        stdout(&o)
+    );
 }
 
 #[test]
@@ -112,7 +159,11 @@ fn bad_flag_values_are_usage_errors() {
 
 #[test]
 fn pddl_input_plans_too() {
-    let o = asmplan(&["plan", "tests/pddl/ferry/domain.pddl", "tests/pddl/ferry/prob01.pddl"]);
+    let o = asmplan(&[
+        "plan",
+        "tests/pddl/ferry/domain.pddl",
+        "tests/pddl/ferry/prob01.pddl",
+    ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert!(stdout(&o).starts_with("plan: "), "{}", stdout(&o));
 }
