@@ -148,3 +148,109 @@ pub fn load(files: &[PathBuf], color: bool) -> Result<(SourceDb, Program), u8> {
         None => Err(exit::INPUT),
     }
 }
+
+/// Refuse to overwrite an existing output file unless `--force` was given.
+pub fn refuse_overwrite(path: Option<&Path>, force: bool) -> Result<(), u8> {
+    match path {
+        Some(p) if p.exists() && !force => {
+            eprintln!(
+                "error: {} exists; pass --force to overwrite it",
+                p.display()
+            );
+            Err(exit::USAGE)
+        }
+        Some(_) | None => Ok(()),
+    }
+}
+
+/// Write an output file; an IO failure is a one-line error.
+pub fn write_file(path: &Path, text: &str) -> Result<(), u8> {
+    std::fs::write(path, text).map_err(|e| {
+        eprintln!("error: cannot write {}: {}", path.display(), io_reason(&e));
+        exit::USAGE
+    })
+}
+
+/// A problem planned, validated and lowered to a robot program.
+pub struct Lowered {
+    pub db: SourceDb,
+    pub program: Program,
+    pub task: planner::Task,
+    pub plan: planner::Plan,
+    pub engine: planner::Engine,
+    pub lowered: stdlib::Program,
+}
+
+/// Load one `.asm` file, plan it, validate the plan and lower it; `what` names the goal in
+/// messages ("nothing to run: …"). `Err` carries the exit code, the reason already printed.
+pub fn plan_and_lower(
+    file: &Path,
+    opts: &crate::cli::PlanOpts,
+    color: bool,
+    what: &str,
+) -> Result<Lowered, u8> {
+    let opts = crate::commands::plan::options(opts).map_err(|e| {
+        eprintln!("error: {e}");
+        exit::USAGE
+    })?;
+    let (db, program) = load(&[file.to_path_buf()], color)?;
+    let task = match planner::ground(&program) {
+        Ok(t) => t,
+        Err(e @ planner::GroundError::TooLarge { .. }) => {
+            eprintln!("error: {e}");
+            return Err(exit::LIMIT);
+        }
+        Err(e @ planner::GroundError::BadModel(_)) => {
+            eprintln!("error: {e}");
+            return Err(exit::INPUT);
+        }
+    };
+    let (plan, engine) = match planner::solve(&task, &opts) {
+        planner::Outcome::Solved { plan, engine, .. } => (plan, engine),
+        planner::Outcome::Unsolvable { why, .. } => {
+            let d = planner::outcome_diagnostic(&program, &task, &why);
+            eprint!("{}", lang::render_text(&db, &[d], color));
+            eprintln!(
+                "error: nothing to {what}: {}",
+                planner::render_why(&program, &task, &why)
+            );
+            return Err(exit::UNSOLVABLE);
+        }
+        planner::Outcome::LimitReached { limit, .. } => {
+            eprintln!(
+                "error: nothing to {what}: the planner stopped at a limit ({limit:?}); see `asmplan plan --help`"
+            );
+            return Err(exit::LIMIT);
+        }
+    };
+    // `solve` validates already; this is the independent gate before anything runs.
+    if let Err(fault) = planner::validate(&task, &plan) {
+        eprintln!("error: internal: the plan does not validate: {fault}");
+        return Err(exit::LIMIT);
+    }
+    let name = file.display().to_string();
+    let lower_opts = stdlib::LowerOptions {
+        source_name: Some(&name),
+        sources: Some(&db),
+        planner: Some(engine.name()),
+    };
+    let lowered = match stdlib::lower_with(&program, &task, &plan, &lower_opts) {
+        Ok(p) => p,
+        Err(stdlib::LowerError::DoBlocks(d)) => {
+            eprint!("{}", lang::render_text(&db, &d, color));
+            return Err(exit::INPUT);
+        }
+        Err(e @ stdlib::LowerError::BadPlan(_)) => {
+            eprintln!("error: {e}");
+            return Err(exit::INPUT);
+        }
+    };
+    Ok(Lowered {
+        db,
+        program,
+        task,
+        plan,
+        engine,
+        lowered,
+    })
+}

@@ -5,33 +5,7 @@
 
 use crate::cli::RunArgs;
 use crate::exit;
-use planner::Outcome;
-use std::path::Path;
-
-fn refuse_overwrite(path: &Option<std::path::PathBuf>, force: bool) -> Result<(), u8> {
-    if let Some(p) = path
-        && p.exists()
-        && !force
-    {
-        eprintln!(
-            "error: {} exists; pass --force to overwrite it",
-            p.display()
-        );
-        return Err(exit::USAGE);
-    }
-    Ok(())
-}
-
-fn write(path: &Path, text: &str) -> Result<(), u8> {
-    std::fs::write(path, text).map_err(|e| {
-        eprintln!(
-            "error: cannot write {}: {}",
-            path.display(),
-            crate::pipeline::io_reason(&e)
-        );
-        exit::USAGE
-    })
-}
+use crate::pipeline;
 
 pub fn run(args: &RunArgs, color: bool) -> u8 {
     match run_inner(args, color) {
@@ -40,8 +14,8 @@ pub fn run(args: &RunArgs, color: bool) -> u8 {
 }
 
 fn run_inner(args: &RunArgs, color: bool) -> Result<u8, u8> {
-    refuse_overwrite(&args.svg, args.force)?;
-    refuse_overwrite(&args.trace, args.force)?;
+    pipeline::refuse_overwrite(args.svg.as_deref(), args.force)?;
+    pipeline::refuse_overwrite(args.trace.as_deref(), args.force)?;
     let mut faults = Vec::new();
     for f in &args.fault {
         match sim::Fault::parse(f) {
@@ -52,59 +26,15 @@ fn run_inner(args: &RunArgs, color: bool) -> Result<u8, u8> {
             }
         }
     }
-    let opts = crate::commands::plan::options(&args.opts).map_err(|e| {
-        eprintln!("error: {e}");
-        exit::USAGE
-    })?;
-    let (db, program) = crate::pipeline::load(std::slice::from_ref(&args.file), color)?;
-    let task = match planner::ground(&program) {
-        Ok(t) => t,
-        Err(e @ planner::GroundError::TooLarge { .. }) => {
-            eprintln!("error: {e}");
-            return Err(exit::LIMIT);
-        }
-        Err(e @ planner::GroundError::BadModel(_)) => {
-            eprintln!("error: {e}");
-            return Err(exit::INPUT);
-        }
-    };
-    let (plan, engine) = match planner::solve(&task, &opts) {
-        Outcome::Solved { plan, engine, .. } => (plan, engine),
-        Outcome::Unsolvable { why, .. } => {
-            let d = planner::outcome_diagnostic(&program, &task, &why);
-            eprint!("{}", lang::render_text(&db, &[d], color));
-            eprintln!(
-                "error: nothing to run: {}",
-                planner::render_why(&program, &task, &why)
-            );
-            return Err(exit::UNSOLVABLE);
-        }
-        Outcome::LimitReached { limit, .. } => {
-            eprintln!("error: nothing to run: the planner stopped at a limit ({limit:?})");
-            return Err(exit::LIMIT);
-        }
-    };
-    if let Err(fault) = planner::validate(&task, &plan) {
-        eprintln!("error: internal: the plan does not validate: {fault:?}");
-        return Err(exit::EXEC_FAILED);
-    }
+    let pipeline::Lowered {
+        db,
+        program,
+        task,
+        plan,
+        engine,
+        lowered,
+    } = pipeline::plan_and_lower(&args.file, &args.opts, color, "run")?;
     let name = args.file.display().to_string();
-    let lower_opts = stdlib::LowerOptions {
-        source_name: Some(&name),
-        sources: Some(&db),
-        planner: Some(engine.name()),
-    };
-    let lowered = match stdlib::lower_with(&program, &task, &plan, &lower_opts) {
-        Ok(p) => p,
-        Err(stdlib::LowerError::DoBlocks(d)) => {
-            eprint!("{}", lang::render_text(&db, &d, color));
-            return Err(exit::INPUT);
-        }
-        Err(e @ stdlib::LowerError::BadPlan(_)) => {
-            eprintln!("error: {e}");
-            return Err(exit::INPUT);
-        }
-    };
     let config = sim::SimConfig::default().with_faults(faults);
     let report = match sim::run(&lowered.script, &lowered.scene, config) {
         Ok(r) => r,
@@ -114,10 +44,10 @@ fn run_inner(args: &RunArgs, color: bool) -> Result<u8, u8> {
         }
     };
     if let Some(p) = &args.svg {
-        write(p, &report.svg())?;
+        pipeline::write_file(p, &report.svg())?;
     }
     if let Some(p) = &args.trace {
-        write(p, &report.trace_json())?;
+        pipeline::write_file(p, &report.trace_json())?;
     }
     if args.json {
         println!("{}", report.to_json());
@@ -157,6 +87,9 @@ fn run_inner(args: &RunArgs, color: bool) -> Result<u8, u8> {
                 f.command, f.reason
             ),
         }
+        if let Some(d) = failure_diagnostic(&program, &task, &lowered, report.script_line, f) {
+            eprint!("{}", lang::render_text(&db, &[d], color));
+        }
         return Ok(exit::EXEC_FAILED);
     }
     Ok(if report.all_verified() {
@@ -164,4 +97,35 @@ fn run_inner(args: &RunArgs, color: bool) -> Result<u8, u8> {
     } else {
         exit::EXEC_FAILED
     })
+}
+
+/// The failing plan action mapped back through the source map to its `.asm` action (E0801).
+fn failure_diagnostic(
+    program: &lang::model::Program,
+    task: &planner::Task,
+    lowered: &stdlib::Program,
+    script_line: Option<usize>,
+    failure: &sim::report::Failure,
+) -> Option<lang::Diagnostic> {
+    let (step, index) = match script_line.and_then(|l| lowered.source_map.origin(l)) {
+        Some(stdlib::Origin::Op { step, index, .. }) => (*step, *index),
+        _ => (failure.step?, 0),
+    };
+    let op = task.op(*lowered.steps.get(step)?.get(index)?);
+    let action = program.domain.action(op.action);
+    let call = program.fmt_action(op.action, &op.args);
+    Some(
+        lang::Diagnostic::error(
+            "E0801",
+            format!("execution failed in plan step {}: {call}", step + 1),
+            action.name_span,
+        )
+        .with_label(format!(
+            "this action's robot program failed: {}",
+            failure.reason
+        ))
+        .with_hint(
+            "run `asmplan lower` to read the program, or `asmplan run --json` for the whole report",
+        ),
+    )
 }
