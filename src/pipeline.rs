@@ -218,7 +218,8 @@ pub fn plan_and_lower(
         }
         planner::Outcome::LimitReached { limit, .. } => {
             eprintln!(
-                "error: nothing to {what}: the planner stopped at a limit ({limit:?}); see `asmplan plan --help`"
+                "error: nothing to {what}: {}",
+                crate::commands::plan::limit_text(&limit)
             );
             return Err(exit::LIMIT);
         }

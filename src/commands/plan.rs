@@ -212,7 +212,7 @@ fn report_text(
     out
 }
 
-fn limit_text(limit: &planner::Limit) -> String {
+pub(crate) fn limit_text(limit: &planner::Limit) -> String {
     match limit {
         planner::Limit::Time => "time limit reached before an answer (raise --timeout)".into(),
         planner::Limit::Steps { max } => format!("no plan within {max} steps (raise --max-steps)"),

@@ -90,7 +90,7 @@ impl Session {
                 ))
             }
             planner::Outcome::LimitReached { limit, .. } => {
-                let text = format!("stopped before an answer: {limit:?}");
+                let text = format!("stopped: {}", crate::commands::plan::limit_text(&limit));
                 self.set_failure(Some(text.clone()));
                 Reply::say(text)
             }
