@@ -16,7 +16,8 @@
 set -uo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
 cd "$ROOT"
-VENV="${PDDL_VENV:-$ROOT/target/pddl-venv}"
+TARGET="${CARGO_TARGET_DIR:-$ROOT/target}"
+VENV="${PDDL_VENV:-$TARGET/pddl-venv}"
 PLAN_TIMEOUT="${PLAN_TIMEOUT:-60}"
 MAX_LIMITED="${MAX_LIMITED:-3}"
 
@@ -34,7 +35,7 @@ FD_DIR="$(ls -d "$VENV"/lib/python3*/site-packages/up_fast_downward/downward 2>/
 if [ -z "${ASMPLAN:-}" ]; then
   say "== cargo build --release --bin asmplan"
   cargo build --release --quiet --bin asmplan || { say "FAIL: build"; exit 1; }
-  ASMPLAN="$ROOT/target/release/asmplan"
+  ASMPLAN="$TARGET/release/asmplan"
 fi
 
 WORK="$(mktemp -d)"
