@@ -128,6 +128,35 @@ pub(crate) fn plural(n: usize, word: &str) -> String {
 }
 
 /// "`in` takes (tube, place)".
+/// E0212: an argument whose type does not fit the predicate's parameter (in a schema or a
+/// ground atom); `decl` is where the argument's parameter or object is declared.
+pub(crate) fn argument_type_mismatch(
+    model: &model::Domain,
+    pred: PredId,
+    want: TypeId,
+    (name, span): (&str, Span),
+    got: TypeId,
+    decl: (Span, &str),
+) -> Diagnostic {
+    Diagnostic::error(
+        "E0212",
+        format!(
+            "`{}` expects a `{}` here, but `{name}` is a `{}`",
+            model.pred(pred).name,
+            model.ty(want).name,
+            model.ty(got).name
+        ),
+        span,
+    )
+    .with_label(format!(
+        "a `{}`, not a `{}`",
+        model.ty(got).name,
+        model.ty(want).name
+    ))
+    .with_secondary(decl.0, decl.1)
+    .with_hint(signature(model, pred))
+}
+
 pub(crate) fn signature(domain: &model::Domain, pred: PredId) -> String {
     let p = domain.pred(pred);
     let types: Vec<&str> = p
@@ -582,27 +611,14 @@ fn schema_literal(
             continue;
         };
         if !checked.fits(param.ty, want) {
-            let model = &checked.model;
-            ctx.error(
-                Diagnostic::error(
-                    "E0212",
-                    format!(
-                        "`{}` expects a `{}` here, but `{}` is a `{}`",
-                        model.pred(pred).name,
-                        model.ty(want).name,
-                        arg.name,
-                        model.ty(param.ty).name
-                    ),
-                    arg.span,
-                )
-                .with_label(format!(
-                    "a `{}`, not a `{}`",
-                    model.ty(param.ty).name,
-                    model.ty(want).name
-                ))
-                .with_secondary(param.span, "the parameter is declared here")
-                .with_hint(signature(model, pred)),
-            );
+            ctx.error(argument_type_mismatch(
+                &checked.model,
+                pred,
+                want,
+                (&arg.name, arg.span),
+                param.ty,
+                (param.span, "the parameter is declared here"),
+            ));
             ok = false;
         }
         terms.push(Term::Param(index));

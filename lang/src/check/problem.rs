@@ -13,7 +13,7 @@ use crate::prelude::{AttrRule, AttrShape};
 use crate::span::Span;
 
 use super::Ctx;
-use super::domain::{CheckedDomain, plural, signature};
+use super::domain::{CheckedDomain, argument_type_mismatch, plural};
 
 pub(crate) fn check_problem(
     ctx: &mut Ctx<'_>,
@@ -161,27 +161,14 @@ impl Ground<'_> {
                 continue;
             };
             if !checked.fits(object.ty, want) {
-                let model = &checked.model;
-                ctx.error(
-                    Diagnostic::error(
-                        "E0212",
-                        format!(
-                            "`{}` expects a `{}` here, but `{}` is a `{}`",
-                            model.pred(pred).name,
-                            model.ty(want).name,
-                            arg.name,
-                            model.ty(object.ty).name
-                        ),
-                        arg.span,
-                    )
-                    .with_label(format!(
-                        "a `{}`, not a `{}`",
-                        model.ty(object.ty).name,
-                        model.ty(want).name
-                    ))
-                    .with_secondary(object.span, "the object is declared here")
-                    .with_hint(signature(model, pred)),
-                );
+                ctx.error(argument_type_mismatch(
+                    &checked.model,
+                    pred,
+                    want,
+                    (&arg.name, arg.span),
+                    object.ty,
+                    (object.span, "the object is declared here"),
+                ));
                 ok = false;
             }
             ids.push(id);
