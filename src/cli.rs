@@ -1,4 +1,5 @@
-//! The command line: one clap-derive enum whose doc comments are the help text.
+//! The command line: one clap-derive enum whose doc comments are the help text, the man page
+//! and the shell completions. Parsing only: values become the application layer's options.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -7,6 +8,7 @@ use std::path::PathBuf;
 #[command(
     name = "asmplan",
     version,
+    propagate_version = true,
     about = "Plan, program and simulate robot welding assemblies"
 )]
 pub struct Cli {
@@ -38,26 +40,24 @@ pub enum Command {
     Run(RunArgs),
     /// Write a `.asm` problem as PDDL domain and problem files.
     Export(ExportArgs),
+    /// Check a plan made elsewhere (IPC format) against a problem, as VAL does.
+    Validate(ValidateArgs),
     /// An interactive session: load a cell, plan, step, lower, run.
     Repl(ReplArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
+    Completions(CompletionsArgs),
+    /// Print the manual page (roff) on standard output.
+    Man,
 }
 
 #[derive(Args, Debug)]
 pub struct CheckArgs {
-    /// `.asm` files, or one PDDL domain followed by its problem.
+    /// `.asm` files (`-` for standard input), or one PDDL domain followed by its problem.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
-    /// Print diagnostics as JSON.
+    /// Print the diagnostics and a summary per file as JSON on standard output.
     #[arg(long)]
     pub json: bool,
-}
-
-#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Engine {
-    Auto,
-    Graphplan,
-    Ff,
-    Bfs,
 }
 
 #[derive(Args, Debug, Clone)]
@@ -66,8 +66,8 @@ pub struct PlanOpts {
     #[arg(long)]
     pub optimal: bool,
     /// Search engine: Graphplan, FF-style, or Graphplan with a budget then FF.
-    #[arg(long, value_enum, default_value_t = Engine::Auto)]
-    pub engine: Engine,
+    #[arg(long, default_value = "auto", value_parser = clap::builder::PossibleValuesParser::new(crate::app::options::engine_names()))]
+    pub engine: String,
     /// Give up after this many seconds.
     #[arg(long)]
     pub timeout: Option<f64>,
@@ -79,9 +79,23 @@ pub struct PlanOpts {
     pub max_memory: Option<usize>,
 }
 
+impl PlanOpts {
+    /// The application layer's options.
+    pub fn to_app(&self) -> crate::app::PlanOptions {
+        crate::app::PlanOptions {
+            optimal: self.optimal,
+            engine: Some(self.engine.clone()),
+            timeout: self.timeout,
+            max_steps: self.max_steps,
+            max_memory: self.max_memory,
+            cancel: None,
+        }
+    }
+}
+
 #[derive(Args, Debug)]
 pub struct PlanArgs {
-    /// A `.asm` file, or a PDDL domain and problem.
+    /// A `.asm` file (`-` for standard input), or a PDDL domain and problem.
     #[arg(required = true, num_args = 1..=2)]
     pub files: Vec<PathBuf>,
     #[command(flatten)]
@@ -89,43 +103,55 @@ pub struct PlanArgs {
     /// Print the outcome as JSON.
     #[arg(long)]
     pub json: bool,
-    /// Write the plan in IPC format (one `(action args…)` per line).
+    /// Write the plan in IPC format (one `(action args…)` per line); `-` for standard output.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
-    /// Overwrite the output file if it exists.
+    /// Overwrite the output file (or write through a symlink) if it exists.
     #[arg(long)]
     pub force: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct LowerArgs {
-    /// A `.asm` file.
+    /// A `.asm` file (`-` for standard input).
     pub file: PathBuf,
     #[command(flatten)]
     pub opts: PlanOpts,
-    /// Write the script here instead of standard output.
+    /// Lower this plan (IPC format, e.g. Fast Downward's `sas_plan`) instead of planning.
+    #[arg(long, value_name = "PLAN")]
+    pub plan: Option<PathBuf>,
+    /// Print the figures (and the script, without `-o`) as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the script here instead of standard output (`-`: standard output).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
-    /// Overwrite the output file if it exists.
+    /// Overwrite the output file (or write through a symlink) if it exists.
     #[arg(long)]
     pub force: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct ExecArgs {
-    /// A Rhai script written by `asmplan lower`.
+    /// A Rhai script written by `asmplan lower` (`-` for standard input).
     pub script: PathBuf,
     /// Run against the recording robot (a symbolic check, no physics).
     #[arg(long)]
     pub dry_run: bool,
+    /// Print the call trace or the report as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
-    /// A `.asm` file with geometry.
+    /// A `.asm` file with geometry (`-` for standard input).
     pub file: PathBuf,
     #[command(flatten)]
     pub opts: PlanOpts,
+    /// Simulate this plan (IPC format, e.g. Fast Downward's `sas_plan`) instead of planning.
+    #[arg(long, value_name = "PLAN")]
+    pub plan: Option<PathBuf>,
     /// Print the report as JSON.
     #[arg(long)]
     pub json: bool,
@@ -138,25 +164,45 @@ pub struct RunArgs {
     /// Inject a fault, e.g. `slip:TUBE`, `missing:TUBE`, `moved:FASTENER` (repeatable).
     #[arg(long)]
     pub fault: Vec<String>,
-    /// Overwrite output files if they exist.
+    /// Overwrite output files (or write through symlinks) if they exist.
     #[arg(long)]
     pub force: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct ExportArgs {
-    /// A `.asm` file.
+    /// A `.asm` file (`-` for standard input).
     pub file: PathBuf,
     /// Write DIR/domain.pddl and DIR/problem.pddl.
     #[arg(long, required = true)]
     pub pddl: PathBuf,
+    /// Print the files written as JSON.
+    #[arg(long)]
+    pub json: bool,
     /// Overwrite existing files.
     #[arg(long)]
     pub force: bool,
 }
 
 #[derive(Args, Debug)]
+pub struct ValidateArgs {
+    /// FILE.asm PLAN, or DOMAIN.pddl PROBLEM.pddl PLAN.
+    #[arg(required = true, num_args = 2..=3, value_name = "FILES")]
+    pub files: Vec<PathBuf>,
+    /// Print the verdict as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
 pub struct ReplArgs {
     /// A `.asm` file to load first.
     pub file: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct CompletionsArgs {
+    /// The shell to complete for.
+    #[arg(value_enum)]
+    pub shell: clap_complete::Shell,
 }

@@ -1,10 +1,13 @@
 //! The `asmplan` binary: the command line over lang, planner, stdlib and sim.
-//! The only crate that reads files, writes to the terminal and chooses exit codes.
+//! The only crate that reads files, writes to the terminal and chooses exit codes; every
+//! command, the REPL and the server go through the IO-free application layer in `app`.
 
+mod app;
 mod cli;
 mod commands;
-mod exit;
+mod out;
 mod pipeline;
+mod progress;
 mod repl;
 
 use clap::Parser;
@@ -15,12 +18,17 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => {
             let code = if e.use_stderr() {
-                exit::USAGE
+                app::exit::USAGE
             } else {
-                exit::OK
+                app::exit::OK
             };
-            let _ = e.print();
-            return ExitCode::from(code);
+            let text = e.render().to_string();
+            if e.use_stderr() {
+                out::eprint(&text);
+            } else {
+                out::print(&text);
+            }
+            return ExitCode::from(out::finish(code));
         }
     };
     let color = pipeline::use_color(cli.color);
@@ -31,7 +39,10 @@ fn main() -> ExitCode {
         cli::Command::Exec(args) => commands::exec::run(&args, color),
         cli::Command::Run(args) => commands::run::run(&args, color),
         cli::Command::Export(args) => commands::export::run(&args, color),
+        cli::Command::Validate(args) => commands::validate::run(&args, color),
         cli::Command::Repl(args) => commands::repl::run(&args, color),
+        cli::Command::Completions(args) => commands::completions::completions(&args),
+        cli::Command::Man => commands::completions::man(),
     };
-    ExitCode::from(code)
+    ExitCode::from(out::finish(code))
 }

@@ -1,11 +1,11 @@
-//! Loading inputs: read `.asm` or PDDL files, compile them with the preludes, check the `do`
-//! blocks, and print every diagnostic once. The commands share this; only here are sources read.
+//! File IO, and only file IO: reading inputs (a path, or `-` for standard input) into the
+//! application layer's `Source`s, and writing output files atomically (a temporary file beside
+//! the target, renamed into place when complete) or to standard output for `-`. It knows
+//! nothing of planning; the commands decide what to read and write.
 
+use crate::app::{Failure, Input, Source};
 use crate::cli::ColorChoice;
-use crate::exit;
-use lang::model::Program;
-use lang::{Diagnostic, SourceDb};
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 
 /// Colour on for `always`; for `auto` when stderr is a terminal and NO_COLOR is unset.
@@ -20,11 +20,9 @@ pub fn use_color(choice: ColorChoice) -> bool {
     }
 }
 
-/// One input as the user named it: a `.asm` file, or a PDDL domain and problem.
-#[derive(Debug, Clone)]
-pub enum Input {
-    Asm(PathBuf),
-    Pddl { domain: PathBuf, problem: PathBuf },
+/// `-` stands for standard input or output.
+pub fn is_dash(path: &Path) -> bool {
+    path.as_os_str() == "-"
 }
 
 fn is_pddl(path: &Path) -> bool {
@@ -32,38 +30,71 @@ fn is_pddl(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("pddl"))
 }
 
-/// Group command-line files into inputs: `.pddl` files pair up in order (domain, problem).
-pub fn inputs(files: &[PathBuf]) -> Result<Vec<Input>, String> {
+/// Read a file (or standard input for `-`) as text; a missing or unreadable file is one line.
+pub fn read(path: &Path) -> Result<Source, Failure> {
+    let (name, bytes) = if is_dash(path) {
+        let mut bytes = Vec::new();
+        std::io::stdin()
+            .lock()
+            .read_to_end(&mut bytes)
+            .map_err(|e| Failure::Io(format!("cannot read standard input: {}", io_reason(&e))))?;
+        ("<stdin>".to_string(), bytes)
+    } else {
+        let bytes = std::fs::read(path).map_err(|e| {
+            Failure::Io(format!("cannot read {}: {}", path.display(), io_reason(&e)))
+        })?;
+        (path.display().to_string(), bytes)
+    };
+    // Invalid UTF-8 becomes U+FFFD so that the parser reports it at its place.
+    Ok(Source::new(
+        name,
+        String::from_utf8_lossy(&bytes).into_owned(),
+    ))
+}
+
+/// Group command-line files into inputs (`.pddl` files pair up: domain, problem) and read them.
+pub fn inputs(files: &[PathBuf]) -> Result<Vec<Result<Input, Failure>>, Failure> {
+    if files.iter().filter(|f| is_dash(f)).count() > 1 {
+        return Err(Failure::Usage(
+            "standard input (`-`) can be read only once".into(),
+        ));
+    }
     let mut out = Vec::new();
-    let mut pending: Option<PathBuf> = None;
+    let mut pending: Option<&PathBuf> = None;
     for f in files {
         if is_pddl(f) {
             match pending.take() {
-                Some(domain) => out.push(Input::Pddl {
-                    domain,
-                    problem: f.clone(),
-                }),
-                None => pending = Some(f.clone()),
+                Some(domain) => out.push(read(domain).and_then(|d| {
+                    Ok(Input::Pddl {
+                        domain: d,
+                        problem: read(f)?,
+                    })
+                })),
+                None => pending = Some(f),
             }
         } else {
-            out.push(Input::Asm(f.clone()));
+            out.push(read(f).map(Input::Asm));
         }
     }
     if let Some(d) = pending {
-        return Err(format!(
-            "{}: a PDDL domain needs its problem file after it (asmplan check DOMAIN.pddl PROBLEM.pddl)",
+        return Err(Failure::Usage(format!(
+            "{}: a PDDL domain needs its problem file after it (DOMAIN.pddl PROBLEM.pddl)",
             d.display()
-        ));
+        )));
     }
     Ok(out)
 }
 
-/// Read a file as text; a missing or unreadable file is a one-line error.
-pub fn read(path: &Path) -> Result<String, String> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| format!("cannot read {}: {}", path.display(), io_reason(&e)))?;
-    // Invalid UTF-8 becomes U+FFFD so that the parser reports it at its place.
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+/// Exactly one input: a `.asm` file (or `-`), or a PDDL domain and problem.
+pub fn one_input(files: &[PathBuf]) -> Result<Input, Failure> {
+    let mut inputs = inputs(files)?;
+    if inputs.len() != 1 {
+        return Err(Failure::Usage(format!(
+            "expected one .asm file or one PDDL domain and problem, got {} inputs",
+            inputs.len()
+        )));
+    }
+    inputs.remove(0)
 }
 
 pub fn io_reason(e: &std::io::Error) -> String {
@@ -75,183 +106,198 @@ pub fn io_reason(e: &std::io::Error) -> String {
         "permission denied".to_string()
     } else if kind == ErrorKind::IsADirectory {
         "is a directory".to_string()
+    } else if kind == ErrorKind::StorageFull {
+        "no space left on device".to_string()
     } else {
         e.to_string()
     }
 }
 
-/// The result of compiling one input: the sources, the program if error-free, every diagnostic.
-pub struct Compiled {
-    pub db: SourceDb,
-    pub program: Option<Program>,
-    pub diagnostics: Vec<Diagnostic>,
+/// Where an output goes, checked before any work is done.
+#[derive(Debug, Clone)]
+pub enum Target {
+    Stdout,
+    /// The file to create or replace (a symlink's target when writing through one is allowed).
+    File(PathBuf),
 }
 
-/// Compile one input. `Err` is an IO problem (already a readable message).
-pub fn compile(input: &Input) -> Result<Compiled, String> {
-    let mut db = SourceDb::new();
-    let (program, mut diagnostics) = match input {
-        Input::Asm(path) => {
-            let text = read(path)?;
-            let file = db.add(path.display().to_string(), text);
-            let c = lang::compile(&mut db, file, stdlib::prelude_sources());
-            (c.program, c.diagnostics)
+impl Target {
+    /// The name to show in "wrote …".
+    pub fn shown(&self) -> String {
+        match self {
+            Target::Stdout => "standard output".into(),
+            Target::File(p) => p.display().to_string(),
         }
-        Input::Pddl { domain, problem } => {
-            let d = db.add(domain.display().to_string(), read(domain)?);
-            let p = db.add(problem.display().to_string(), read(problem)?);
-            lang::pddl::read(&db, d, p)
-        }
-    };
-    let mut program = program;
-    if let Some(p) = &program {
-        let more = stdlib::check_do_blocks(p);
-        if lang::has_errors(&more) {
-            program = None;
-        }
-        diagnostics.extend(more);
-    }
-    Ok(Compiled {
-        db,
-        program,
-        diagnostics,
-    })
-}
-
-/// Print diagnostics to stderr, rendered.
-pub fn print_diagnostics(db: &SourceDb, diags: &[Diagnostic], color: bool) {
-    if !diags.is_empty() {
-        eprint!("{}", lang::render::render_text(db, diags, color));
     }
 }
 
-/// Load exactly one input for planning: print its diagnostics; `Err` carries the exit code.
-pub fn load(files: &[PathBuf], color: bool) -> Result<(SourceDb, Program), u8> {
-    let inputs = inputs(files).map_err(|e| {
-        eprintln!("error: {e}");
-        exit::USAGE
-    })?;
-    let [input] = inputs.as_slice() else {
-        eprintln!(
-            "error: expected one .asm file or one PDDL domain and problem, got {} inputs",
-            inputs.len()
-        );
-        return Err(exit::USAGE);
+/// Check that `path` may be written: a file that exists, a symlink and a directory each need
+/// `--force`, and the message says what would be replaced. `-` is standard output.
+pub fn target(path: &Path, force: bool) -> Result<Target, Failure> {
+    if is_dash(path) {
+        return Ok(Target::Stdout);
+    }
+    let Ok(meta) = std::fs::symlink_metadata(path) else {
+        return Ok(Target::File(path.to_path_buf()));
     };
-    let compiled = compile(input).map_err(|e| {
-        eprintln!("error: {e}");
-        exit::USAGE
-    })?;
-    print_diagnostics(&compiled.db, &compiled.diagnostics, color);
-    match compiled.program {
-        Some(p) => Ok((compiled.db, p)),
-        None => Err(exit::INPUT),
+    let shown = path.display();
+    if meta.file_type().is_symlink() {
+        let link = std::fs::read_link(path).unwrap_or_default();
+        let dest = match path.parent() {
+            Some(dir) if link.is_relative() => dir.join(&link),
+            Some(_) | None => link.clone(),
+        };
+        let dangling = std::fs::metadata(path).is_err();
+        if !force {
+            return Err(Failure::Usage(if dangling {
+                format!(
+                    "{shown} is a symbolic link to {} (which does not exist); pass --force to create {} through it",
+                    link.display(),
+                    dest.display()
+                )
+            } else {
+                format!(
+                    "{shown} is a symbolic link to {}; pass --force to replace {} through it",
+                    link.display(),
+                    dest.display()
+                )
+            }));
+        }
+        // Through the link, with the checks for what it points at.
+        return match std::fs::canonicalize(path) {
+            Ok(real) => target(&real, force),
+            Err(_) => Ok(Target::File(dest)),
+        };
+    }
+    if meta.is_dir() {
+        let empty = std::fs::read_dir(path)
+            .map(|mut d| d.next().is_none())
+            .unwrap_or(false);
+        return if !force {
+            Err(Failure::Usage(format!(
+                "{shown} is a directory; pass --force to replace it with a file{}",
+                if empty {
+                    ""
+                } else {
+                    " (only an empty one can be replaced)"
+                }
+            )))
+        } else if empty {
+            Ok(Target::File(path.to_path_buf()))
+        } else {
+            Err(Failure::Usage(format!(
+                "{shown} is a directory that is not empty; asmplan will not delete it"
+            )))
+        };
+    }
+    if !force {
+        return Err(Failure::Usage(format!(
+            "{shown} exists; pass --force to overwrite it"
+        )));
+    }
+    Ok(Target::File(path.to_path_buf()))
+}
+
+/// A file written beside its target, not yet in place.
+pub struct Staged {
+    tmp: PathBuf,
+    dest: PathBuf,
+}
+
+impl Staged {
+    /// Rename into place; the previous file stays until this moment.
+    pub fn commit(self) -> Result<(), Failure> {
+        if std::fs::symlink_metadata(&self.dest).is_ok_and(|m| m.is_dir()) {
+            // Only an empty directory passes `target`; `rename` onto it needs it gone.
+            let _ = std::fs::remove_dir(&self.dest);
+        }
+        std::fs::rename(&self.tmp, &self.dest).map_err(|e| {
+            Failure::Io(format!(
+                "cannot write {}: {}",
+                self.dest.display(),
+                io_reason(&e)
+            ))
+        })
+    }
+
+    /// Give up: remove the temporary file.
+    pub fn discard(self) {
+        drop(self);
     }
 }
 
-/// Refuse to overwrite an existing output file unless `--force` was given.
-pub fn refuse_overwrite(path: Option<&Path>, force: bool) -> Result<(), u8> {
-    match path {
-        Some(p) if p.exists() && !force => {
-            eprintln!(
-                "error: {} exists; pass --force to overwrite it",
-                p.display()
-            );
-            Err(exit::USAGE)
-        }
-        Some(_) | None => Ok(()),
+impl Drop for Staged {
+    /// A staged file never committed is removed (after `commit` there is nothing left).
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.tmp);
     }
 }
 
-/// Write an output file; an IO failure is a one-line error.
-pub fn write_file(path: &Path, text: &str) -> Result<(), u8> {
-    std::fs::write(path, text).map_err(|e| {
-        eprintln!("error: cannot write {}: {}", path.display(), io_reason(&e));
-        exit::USAGE
-    })
-}
-
-/// A problem planned, validated and lowered to a robot program.
-pub struct Lowered {
-    pub db: SourceDb,
-    pub program: Program,
-    pub task: planner::Task,
-    pub plan: planner::Plan,
-    pub engine: planner::Engine,
-    pub lowered: stdlib::Program,
-}
-
-/// Load one `.asm` file, plan it, validate the plan and lower it; `what` names the goal in
-/// messages ("nothing to run: …"). `Err` carries the exit code, the reason already printed.
-pub fn plan_and_lower(
-    file: &Path,
-    opts: &crate::cli::PlanOpts,
-    color: bool,
-    what: &str,
-) -> Result<Lowered, u8> {
-    let opts = crate::commands::plan::options(opts).map_err(|e| {
-        eprintln!("error: {e}");
-        exit::USAGE
-    })?;
-    let (db, program) = load(&[file.to_path_buf()], color)?;
-    let task = match planner::ground(&program) {
-        Ok(t) => t,
-        Err(e @ planner::GroundError::TooLarge { .. }) => {
-            eprintln!("error: {e}");
-            return Err(exit::LIMIT);
-        }
-        Err(e @ planner::GroundError::BadModel(_)) => {
-            eprintln!("error: {e}");
-            return Err(exit::INPUT);
+/// Write `bytes` to a new temporary file beside `dest` (synced to disk); nothing is replaced yet.
+pub fn stage(dest: &Path, bytes: &[u8]) -> Result<Staged, Failure> {
+    let dir = match dest.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        Some(_) | None => PathBuf::from("."),
+    };
+    let base = dest
+        .file_name()
+        .map_or("out".into(), |n| n.to_string_lossy().into_owned());
+    let fail = |e: std::io::Error| {
+        Failure::Io(format!(
+            "cannot write {}: {}",
+            dest.display(),
+            io_reason(&e)
+        ))
+    };
+    let mut n = 0u32;
+    let (tmp, mut file) = loop {
+        let tmp = dir.join(format!(".{base}.{}.{n}.tmp", std::process::id()));
+        match std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)
+        {
+            Ok(f) => break (tmp, f),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && n < 100 => n += 1,
+            Err(e) => return Err(fail(e)),
         }
     };
-    let (plan, engine) = match planner::solve(&task, &opts) {
-        planner::Outcome::Solved { plan, engine, .. } => (plan, engine),
-        planner::Outcome::Unsolvable { why, .. } => {
-            let d = planner::outcome_diagnostic(&program, &task, &why);
-            eprint!("{}", lang::render_text(&db, &[d], color));
-            eprintln!(
-                "error: nothing to {what}: {}",
-                planner::render_why(&program, &task, &why)
-            );
-            return Err(exit::UNSOLVABLE);
-        }
-        planner::Outcome::LimitReached { limit, .. } => {
-            eprintln!(
-                "error: nothing to {what}: {}",
-                crate::commands::plan::limit_text(&limit)
-            );
-            return Err(exit::LIMIT);
-        }
-    };
-    // `solve` validates already; this is the independent gate before anything runs.
-    if let Err(fault) = planner::validate(&task, &plan) {
-        eprintln!("error: internal: the plan does not validate: {fault}");
-        return Err(exit::LIMIT);
+    if let Ok(old) = std::fs::metadata(dest)
+        && old.is_file()
+    {
+        let _ = std::fs::set_permissions(&tmp, old.permissions());
     }
-    let name = file.display().to_string();
-    let lower_opts = stdlib::LowerOptions {
-        source_name: Some(&name),
-        sources: Some(&db),
-        planner: Some(engine.name()),
-    };
-    let lowered = match stdlib::lower_with(&program, &task, &plan, &lower_opts) {
-        Ok(p) => p,
-        Err(stdlib::LowerError::DoBlocks(d)) => {
-            eprint!("{}", lang::render_text(&db, &d, color));
-            return Err(exit::INPUT);
+    match file.write_all(bytes).and_then(|()| file.sync_all()) {
+        Ok(()) => Ok(Staged {
+            tmp,
+            dest: dest.to_path_buf(),
+        }),
+        Err(e) => {
+            drop(file);
+            let _ = std::fs::remove_file(&tmp);
+            Err(fail(e))
         }
-        Err(e @ stdlib::LowerError::BadPlan(_)) => {
-            eprintln!("error: {e}");
-            return Err(exit::INPUT);
+    }
+}
+
+/// Write `text` to `target`: atomically into a file, or to standard output.
+pub fn write(target: &Target, text: &str) -> Result<(), Failure> {
+    match target {
+        Target::Stdout => {
+            crate::out::print(text);
+            Ok(())
         }
-    };
-    Ok(Lowered {
-        db,
-        program,
-        task,
-        plan,
-        engine,
-        lowered,
-    })
+        Target::File(p) => stage(p, text.as_bytes())?.commit(),
+    }
+}
+
+/// "wrote PATH (details)" on standard error: the one wording for every file written.
+pub fn wrote(target: &Target, details: &str) {
+    if let Target::File(p) = target {
+        if details.is_empty() {
+            crate::out::eprintln(&format!("wrote {}", p.display()));
+        } else {
+            crate::out::eprintln(&format!("wrote {} ({details})", p.display()));
+        }
+    }
 }

@@ -1,61 +1,47 @@
 //! `asmplan check`: compile every input and report all diagnostics (text or JSON).
 
+use crate::app::{self, exit};
 use crate::cli::CheckArgs;
-use crate::exit;
-use crate::pipeline;
+use crate::{out, pipeline};
 
 pub fn run(args: &CheckArgs, color: bool) -> u8 {
-    let inputs = match pipeline::inputs(&args.files) {
+    let read = match pipeline::inputs(&args.files) {
         Ok(i) => i,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return exit::USAGE;
-        }
+        Err(f) => return super::fail("check", &f, args.json, color, None),
     };
-    let mut code = exit::OK;
-    let mut json = Vec::new();
-    for input in &inputs {
-        let compiled = match pipeline::compile(input) {
-            Ok(c) => c,
-            Err(e) => {
-                eprintln!("error: {e}");
-                code = exit::USAGE;
-                continue;
-            }
-        };
-        if lang::has_errors(&compiled.diagnostics) && code == exit::OK {
-            code = exit::INPUT;
-        }
-        if args.json {
-            if let serde_json::Value::Array(items) =
-                lang::render::render_json(&compiled.db, &compiled.diagnostics)
-            {
-                json.extend(items);
-            }
-        } else {
-            pipeline::print_diagnostics(&compiled.db, &compiled.diagnostics, color);
-            let errors = compiled.diagnostics.iter().filter(|d| d.is_error()).count();
-            let warnings = compiled.diagnostics.len() - errors;
-            let name = match input {
-                pipeline::Input::Asm(p) => p.display().to_string(),
-                pipeline::Input::Pddl { problem, .. } => problem.display().to_string(),
-            };
-            if errors == 0 {
-                eprintln!(
-                    "{name}: ok ({warnings} warning{})",
-                    if warnings == 1 { "" } else { "s" }
-                );
-            } else {
-                eprintln!(
-                    "{name}: {errors} error{}, {warnings} warning{}",
-                    if errors == 1 { "" } else { "s" },
-                    if warnings == 1 { "" } else { "s" }
-                );
+    let mut inputs = Vec::new();
+    let mut io_failed = false;
+    for r in read {
+        match r {
+            Ok(i) => inputs.push(i),
+            Err(f) => {
+                // A missing file is one line; the other files are still checked.
+                io_failed = true;
+                if args.json {
+                    continue;
+                }
+                out::eprint(&f.render_text(color, None));
             }
         }
     }
+    let files = app::check::check(&inputs);
+    let mut code = app::check::exit_code(&files);
+    if io_failed && code == exit::OK {
+        code = exit::USAGE;
+    }
     if args.json {
-        println!("{}", serde_json::Value::Array(json));
+        out::println(&app::check::to_json(&files, code).to_string());
+        return code;
+    }
+    for f in &files {
+        if !f.compiled.diagnostics.is_empty() {
+            out::eprint(&lang::render_text(
+                &f.compiled.db,
+                &f.compiled.diagnostics,
+                color,
+            ));
+        }
+        out::eprintln(&f.summary());
     }
     code
 }

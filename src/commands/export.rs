@@ -1,62 +1,69 @@
-//! `asmplan export FILE.asm --pddl DIR`: write the checked problem as `DIR/domain.pddl` and
-//! `DIR/problem.pddl` (via `lang::pddl::write`), refusing to overwrite either unless `--force`.
+//! `asmplan export FILE.asm --pddl DIR`: the checked problem as `DIR/domain.pddl` and
+//! `DIR/problem.pddl`, both staged beside their targets and renamed into place only when both
+//! are written; neither is replaced without `--force`.
 
-use crate::exit;
-use crate::pipeline;
-use std::path::{Path, PathBuf};
+use crate::app::{self, exit};
+use crate::{out, pipeline};
 
 pub fn run(args: &crate::cli::ExportArgs, color: bool) -> u8 {
-    let (_db, program) = match pipeline::load(std::slice::from_ref(&args.file), color) {
-        Ok(loaded) => loaded,
-        Err(code) => return code,
+    let fail = |f: &app::Failure| super::fail("export", f, args.json, color, None);
+    let targets = [
+        args.pddl.join("domain.pddl"),
+        args.pddl.join("problem.pddl"),
+    ]
+    .map(|p| pipeline::target(&p, args.force));
+    let [Ok(domain_t), Ok(problem_t)] = targets else {
+        let [a, b] = targets;
+        let f = a
+            .err()
+            .or(b.err())
+            .unwrap_or(app::Failure::Internal("export targets".into()));
+        return fail(&f);
     };
-    let domain_path = args.pddl.join("domain.pddl");
-    let problem_path = args.pddl.join("problem.pddl");
-    if !args.force {
-        for path in [&domain_path, &problem_path] {
-            if path.exists() {
-                eprintln!(
-                    "error: {} exists; refusing to overwrite it (use --force)",
-                    path.display()
-                );
-                return exit::USAGE;
-            }
-        }
-    }
+    let input = match pipeline::read(&args.file) {
+        Ok(s) => app::Input::Asm(s),
+        Err(f) => return fail(&f),
+    };
+    let exported = match app::export::export(&input) {
+        Ok(e) => e,
+        Err(f) => return fail(&f),
+    };
     if let Err(e) = std::fs::create_dir_all(&args.pddl) {
-        eprintln!(
-            "error: cannot create {}: {}",
+        let f = app::Failure::Io(format!(
+            "cannot create {}: {}",
             args.pddl.display(),
             pipeline::io_reason(&e)
-        );
-        return exit::USAGE;
+        ));
+        return fail(&f);
     }
-    let (domain, problem) = lang::pddl::write(&program);
-    for (path, text) in [(&domain_path, domain), (&problem_path, problem)] {
-        if let Err(code) = write_file(path, &text) {
-            return code;
+    let (pipeline::Target::File(dp), pipeline::Target::File(pp)) = (&domain_t, &problem_t) else {
+        return fail(&app::Failure::Usage(
+            "export writes files, not standard output".into(),
+        ));
+    };
+    // Both staged first: a failure leaves the previous pair (or none), never a mixed one.
+    let staged_d = match pipeline::stage(dp, exported.domain.as_bytes()) {
+        Ok(s) => s,
+        Err(f) => return fail(&f),
+    };
+    let staged_p = match pipeline::stage(pp, exported.problem.as_bytes()) {
+        Ok(s) => s,
+        Err(f) => {
+            staged_d.discard();
+            return fail(&f);
         }
+    };
+    if let Err(f) = staged_d.commit().and_then(|()| staged_p.commit()) {
+        return fail(&f);
     }
-    let dropped_do = program.domain.actions.iter().any(|a| a.body.is_some());
-    let dropped_attrs = program.problem.objects.iter().any(|o| !o.attrs.is_empty());
-    if dropped_do || dropped_attrs {
-        eprintln!("note: `do` blocks and object attributes have no PDDL form and are not written");
+    if exported.dropped && !args.json {
+        out::eprintln(app::export::DROPPED_NOTE);
     }
-    println!("wrote {} and {}", shown(&domain_path), shown(&problem_path));
+    let wrote = [domain_t.shown(), problem_t.shown()];
+    if args.json {
+        out::println(&exported.to_json(&wrote).to_string());
+    } else {
+        out::eprintln(&format!("wrote {} and {}", wrote[0], wrote[1]));
+    }
     exit::OK
-}
-
-fn write_file(path: &PathBuf, text: &str) -> Result<(), u8> {
-    std::fs::write(path, text).map_err(|e| {
-        eprintln!(
-            "error: cannot write {}: {}",
-            path.display(),
-            pipeline::io_reason(&e)
-        );
-        exit::USAGE
-    })
-}
-
-fn shown(path: &Path) -> String {
-    path.display().to_string()
 }

@@ -1,9 +1,9 @@
 //! The REPL: a pure `Session` (tested by transcript) and a thin rustyline terminal layer.
 
 mod literal;
+mod planned;
 mod session;
 mod show;
-mod state;
 mod terminal;
 mod work;
 
@@ -15,9 +15,16 @@ pub use session::Session;
 /// `asmplan repl [FILE]`.
 pub fn run(args: &crate::cli::ReplArgs, color: bool) -> u8 {
     let mut session = Session::new(color);
-    let greeting = args
-        .file
-        .as_ref()
-        .map(|f| session.eval_line(&format!(":load {}", f.display())).text);
+    let greeting = match &args.file {
+        Some(f) => match session.load_first(f.clone()) {
+            Ok(reply) => Some(reply.text),
+            // A file that does not load ends the command, with its code, before any prompt.
+            Err((reply, code)) => {
+                crate::out::eprintln(&reply.text);
+                return code;
+            }
+        },
+        None => None,
+    };
     terminal::run(session, greeting)
 }

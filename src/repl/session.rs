@@ -3,7 +3,8 @@
 //! Files are read only by `:load`/`:reload`, through the same pipeline as `asmplan check`.
 
 use super::literal::{self, Call};
-use super::state::{self, State};
+pub use super::planned::Planned;
+use crate::app::state::{self, State};
 use lang::model::{GroundLiteral, ObjectId, Program};
 use lang::{Diagnostic, SourceDb};
 use std::path::PathBuf;
@@ -25,19 +26,9 @@ impl Reply {
     }
 }
 
-/// A plan made by `:plan`, and how far `:step` has applied it.
-pub struct Planned {
-    pub task: planner::Task,
-    pub plan: planner::Plan,
-    pub program: Program,
-    /// Steps applied so far; `history[i]` is the state before step `i`.
-    pub history: Vec<State>,
-    pub summary: String,
-}
-
 pub struct Session {
     pub(super) db: SourceDb,
-    path: Option<PathBuf>,
+    pub(super) path: Option<PathBuf>,
     pub(super) program: Option<Program>,
     pub(super) state: State,
     pub(super) goal: Vec<GroundLiteral>,
@@ -47,8 +38,10 @@ pub struct Session {
     pub(super) color: bool,
     lines: usize,
     pub(super) cancel: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    /// The exit code of the last `:load` that failed (the file on the command line must load).
+    pub(super) failed_load: Option<u8>,
     /// The robot `:rhai` talks to; it keeps its state between inputs.
-    pub(super) live_robot: Option<super::work::LiveRobot>,
+    pub(super) live_robot: Option<super::planned::LiveRobot>,
 }
 
 pub const COMMANDS: &[(&str, &str)] = &[
@@ -106,6 +99,7 @@ impl Session {
             color,
             lines: 0,
             cancel: Default::default(),
+            failed_load: None,
             live_robot: None,
         }
     }
@@ -186,14 +180,26 @@ impl Session {
         })
     }
 
+    /// Load the file named on the command line: `Err` with the exit code when it does not load.
+    pub fn load_first(&mut self, path: PathBuf) -> Result<Reply, (Reply, u8)> {
+        self.failed_load = None;
+        let reply = self.load(path);
+        match self.failed_load.take() {
+            Some(code) => Err((reply, code)),
+            None => Ok(reply),
+        }
+    }
+
     fn load(&mut self, path: PathBuf) -> Reply {
         if path.as_os_str().is_empty() {
             return Reply::say("usage: :load FILE");
         }
-        let input = crate::pipeline::Input::Asm(path.clone());
-        let compiled = match crate::pipeline::compile(&input) {
-            Ok(c) => c,
-            Err(e) => return Reply::say(format!("error: {e}")),
+        let compiled = match crate::pipeline::read(&path) {
+            Ok(source) => crate::app::input::compile(&crate::app::Input::Asm(source)),
+            Err(e) => {
+                self.failed_load = Some(e.exit_code());
+                return Reply::say(format!("error: {e}"));
+            }
         };
         let mut text = if compiled.diagnostics.is_empty() {
             String::new()
@@ -215,7 +221,10 @@ impl Session {
                 self.install(program);
                 self.path = Some(path);
             }
-            None => text.push_str("not loaded: the file has errors"),
+            None => {
+                self.failed_load = Some(crate::app::exit::INPUT);
+                text.push_str("not loaded: the file has errors");
+            }
         }
         Reply::say(text)
     }

@@ -1,7 +1,7 @@
 //! Text views of a REPL session: the domain, the objects, the state, the goal, the plan.
 
-use super::session::Planned;
-use super::state::State;
+use super::planned::Planned;
+use crate::app::state::{State, holds};
 use lang::model::{Condition, GroundLiteral, Program, Term};
 
 pub fn domain(p: &Program) -> String {
@@ -94,10 +94,6 @@ pub fn objects(p: &Program) -> String {
         out.push(format!("  {}: {}{attrs}", o.name, p.domain.ty(o.ty).name));
     }
     format!("{} objects\n{}", p.problem.objects.len(), out.join("\n"))
-}
-
-fn holds(lit: &GroundLiteral, state: &State) -> bool {
-    state.contains(&(lit.atom.pred, lit.atom.args.clone())) == lit.positive
 }
 
 pub fn unmet(_p: &Program, goal: &[GroundLiteral], state: &State) -> usize {

@@ -116,8 +116,8 @@ pub fn run(mut session: Session, greeting: Option<String>) -> u8 {
     let mut editor: Editor<AsmHelper, rustyline::history::DefaultHistory> = match Editor::new() {
         Ok(e) => e,
         Err(e) => {
-            eprintln!("error: cannot start the line editor: {e}");
-            return crate::exit::USAGE;
+            crate::out::eprintln(&format!("error: cannot start the line editor: {e}"));
+            return crate::app::exit::USAGE;
         }
     };
     editor.set_helper(Some(AsmHelper {
@@ -130,9 +130,9 @@ pub fn run(mut session: Session, greeting: Option<String>) -> u8 {
     let cancel = session.cancel_flag();
     // Ctrl-C while planning sets the flag the planner polls; while editing, rustyline sees it.
     let _ = ctrlc::set_handler(move || cancel.store(true, Ordering::SeqCst));
-    println!("asmplan repl — :help lists the commands, Ctrl-D leaves");
+    crate::out::println("asmplan repl — :help lists the commands, Ctrl-D leaves");
     if let Some(g) = greeting {
-        println!("{g}");
+        crate::out::println(&g);
     }
     loop {
         match editor.readline("asm> ") {
@@ -143,7 +143,7 @@ pub fn run(mut session: Session, greeting: Option<String>) -> u8 {
                 session.cancel_flag().store(false, Ordering::SeqCst);
                 let reply = session.eval_line(&line);
                 if !reply.text.is_empty() {
-                    println!("{}", reply.text);
+                    crate::out::println(&reply.text);
                 }
                 if reply.quit {
                     break;
@@ -152,10 +152,12 @@ pub fn run(mut session: Session, greeting: Option<String>) -> u8 {
                     words: words(&session),
                 }));
             }
-            Err(ReadlineError::Interrupted) => println!("(line cancelled; Ctrl-D leaves)"),
+            Err(ReadlineError::Interrupted) => {
+                crate::out::println("(line cancelled; Ctrl-D leaves)")
+            }
             Err(ReadlineError::Eof) => break,
             Err(e) => {
-                eprintln!("error: {e}");
+                crate::out::eprintln(&format!("error: {e}"));
                 break;
             }
         }
@@ -166,5 +168,5 @@ pub fn run(mut session: Session, greeting: Option<String>) -> u8 {
         }
         let _ = editor.save_history(h);
     }
-    crate::exit::OK
+    crate::app::exit::OK
 }

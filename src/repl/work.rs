@@ -1,53 +1,50 @@
-//! The REPL commands that call the heavy stages: `:plan` (planner), `:lower` (stdlib),
-//! `:run` (sim) and `:rhai` (the sandboxed runtime against a live robot).
+//! The REPL commands that call the heavy stages, all through the application layer:
+//! `:plan` (`app::plan`, its flags parsed by the CLI's own clap definitions), `:lower`
+//! (`app::lower`), `:run` (`app::run`) and `:rhai` (the sandboxed runtime against a live robot).
 
-use super::session::{Planned, Reply, Session};
-use super::state;
+use super::planned::{LiveRobot, Planned};
+use super::session::{Reply, Session};
+use crate::app::{self, Failure, state};
+use clap::Parser;
+
+/// `:plan`'s flags: the same definitions as `asmplan plan`'s.
+#[derive(Parser, Debug)]
+#[command(name = ":plan", no_binary_name = true, disable_version_flag = true)]
+struct PlanLine {
+    #[command(flatten)]
+    opts: crate::cli::PlanOpts,
+}
 
 impl Session {
     pub(super) fn plan(&mut self, args: &str) -> Reply {
         let Some(base) = self.program.clone() else {
             return Reply::say("no problem loaded: use :load FILE");
         };
-        let mut opts = planner::Options {
-            cancel: Some(self.cancel.clone()),
-            ..planner::Options::default()
+        let line = match PlanLine::try_parse_from(args.split_whitespace()) {
+            Ok(l) => l,
+            Err(e) => return Reply::say(e.render().to_string().trim_end().to_string()),
         };
-        let mut words = args.split_whitespace();
-        while let Some(w) = words.next() {
-            match w {
-                "--optimal" => opts.optimal = true,
-                "--engine" => match words
-                    .next()
-                    .and_then(|e| planner::ENGINES.iter().find(|x| x.0 == e))
-                {
-                    Some(e) => opts.engine = e.1,
-                    None => return Reply::say("error: --engine takes auto, graphplan, ff or bfs"),
-                },
-                "--timeout" => match words
-                    .next()
-                    .and_then(|t| t.parse::<f64>().ok())
-                    .filter(|t| *t > 0.0)
-                {
-                    Some(t) => opts.timeout = Some(std::time::Duration::from_secs_f64(t)),
-                    None => return Reply::say("error: --timeout takes a number of seconds"),
-                },
-                other => {
-                    return Reply::say(format!(
-                        "error: unknown :plan option `{other}` (--optimal, --engine E, --timeout S)"
-                    ));
-                }
-            }
-        }
+        let mut opts = line.opts.to_app();
+        opts.cancel = Some(self.cancel.clone());
+        let popts = match opts.to_planner() {
+            Ok(o) => o,
+            Err(f) => return Reply::say(format!("error: {f}")),
+        };
         let mut program = state::with_state(&base, &self.state);
         program.problem.goal = self.goal.clone();
-        let task = match planner::ground(&program) {
-            Ok(t) => t,
-            Err(e) => return Reply::say(format!("error: {e}")),
+        let loaded = app::input::Loaded {
+            db: self.db.clone(),
+            program,
+            warnings: Vec::new(),
         };
-        let outcome = planner::solve(&task, &opts);
+        let report = match app::plan::plan_loaded(loaded, &popts, &app::Quiet) {
+            Ok(r) => r,
+            Err(f) => return Reply::say(format!("error: {f}")),
+        };
         self.planned = None;
-        match outcome {
+        let program = report.loaded.program;
+        let task = report.task;
+        match report.outcome {
             planner::Outcome::Solved {
                 plan,
                 engine,
@@ -90,31 +87,40 @@ impl Session {
                 ))
             }
             planner::Outcome::LimitReached { limit, .. } => {
-                let text = format!("stopped: {}", crate::commands::plan::limit_text(&limit));
+                let text = format!("stopped: {}", app::plan::limit_text(&limit));
                 self.set_failure(Some(text.clone()));
                 Reply::say(text)
             }
         }
     }
 
-    fn lowered(&self) -> Result<stdlib::lower::Program, Reply> {
+    /// The plan of `:plan` lowered through `app::lower`.
+    fn lowered(&self) -> Result<app::lower::Lowered, Reply> {
         let Some(p) = &self.planned else {
             return Err(Reply::say("no plan yet: use :plan"));
         };
-        let opts = stdlib::lower::LowerOptions {
-            source_name: None,
-            sources: Some(&self.db),
-            planner: None,
+        let solved = app::plan::Solved {
+            loaded: app::input::Loaded {
+                db: self.db.clone(),
+                program: p.program.clone(),
+                warnings: Vec::new(),
+            },
+            task: p.task.clone(),
+            plan: p.plan.clone(),
+            source: "repl".into(),
+            optimal: false,
+            stats: planner::Stats::default(),
         };
-        stdlib::lower::lower_with(&p.program, &p.task, &p.plan, &opts).map_err(|e| match e {
-            stdlib::lower::LowerError::DoBlocks(d) => Reply::say(self.render(&d)),
-            other => Reply::say(format!("error: {other}")),
-        })
+        app::lower::lower_solved(solved, &app::Quiet).map_err(|f| self.failure_reply(&f))
+    }
+
+    fn failure_reply(&self, f: &Failure) -> Reply {
+        Reply::say(f.render_text(self.color, None).trim_end().to_string())
     }
 
     pub(super) fn lower(&mut self) -> Reply {
         match self.lowered() {
-            Ok(program) => Reply::say(program.script.trim_end().to_string()),
+            Ok(l) => Reply::say(l.program.script.trim_end().to_string()),
             Err(r) => r,
         }
     }
@@ -124,16 +130,20 @@ impl Session {
             Ok(p) => p,
             Err(r) => return r,
         };
-        match sim::run(&lowered.script, &lowered.scene, sim::SimConfig::default()) {
-            Ok(report) => {
-                let verdict = if report.all_verified() {
+        let name = self
+            .path
+            .as_ref()
+            .map_or("<repl>".to_string(), |p| p.display().to_string());
+        match app::run::simulate(lowered, &name, &[], &app::Quiet) {
+            Ok(ran) => {
+                let verdict = if ran.report.all_verified() {
                     "all joints verified"
                 } else {
                     "execution did not verify every joint"
                 };
-                Reply::say(format!("{}\n{verdict}", report.human().trim_end()))
+                Reply::say(format!("{}\n{verdict}", ran.report.human().trim_end()))
             }
-            Err(e) => Reply::say(format!("error: {e}")),
+            Err(f) => self.failure_reply(&f),
         }
     }
 
@@ -204,10 +214,4 @@ impl Session {
             }
         }
     }
-}
-
-/// The robot `:rhai` drives: the physics cell, or the symbolic one for a cell without geometry.
-pub enum LiveRobot {
-    Physics(Box<sim::Cell>),
-    Symbolic(Box<stdlib::RecordingRobot>),
 }

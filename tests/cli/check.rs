@@ -58,7 +58,10 @@ fn json_output_has_positions_and_codes() {
     let path = temp_file("json.asm", src);
     let out = asmplan(&["check", "--json", path.to_str().expect("utf-8 path")]);
     assert_eq!(code(&out), 1);
-    let v: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("stdout is JSON");
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("stdout is JSON");
+    assert_eq!(doc["schema"], 1, "{doc}");
+    assert_eq!(doc["files"][0]["errors"], 1, "{doc}");
+    let v = &doc["diagnostics"];
     let first = &v.as_array().expect("an array")[0];
     for key in ["file", "line", "column", "severity", "code", "message"] {
         assert!(first.get(key).is_some(), "{key} in {first}");

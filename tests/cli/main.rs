@@ -2,6 +2,9 @@
 
 mod check;
 mod examples;
+mod exit_codes;
+mod io;
+mod json;
 mod lower;
 mod pddl;
 mod plan;
@@ -9,3 +12,4 @@ mod repl;
 mod run;
 mod support;
 mod tidy;
+mod validate;

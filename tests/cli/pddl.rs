@@ -2,7 +2,7 @@
 //! PDDL files (an `:adl` file says what is unsupported and where), and the round trip
 //! `.asm` → PDDL → model giving the same grounded task as the `.asm` directly.
 
-use crate::support::{asmplan, code, root, stderr, stdout};
+use crate::support::{asmplan, code, root, stderr};
 use lang::SourceDb;
 use lang::model::Program;
 use std::fs;
@@ -127,7 +127,8 @@ fn export_writes_both_files_and_refuses_to_overwrite() {
     let dir_s = dir.to_str().expect("utf-8 temp path");
     let out = asmplan(&["export", "examples/butt.asm", "--pddl", dir_s]);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
-    assert!(stdout(&out).contains("domain.pddl"), "{}", stdout(&out));
+    assert!(stderr(&out).starts_with("wrote "), "{}", stderr(&out));
+    assert!(stderr(&out).contains("domain.pddl"), "{}", stderr(&out));
     let domain = fs::read_to_string(dir.join("domain.pddl")).expect("domain written");
     let problem = fs::read_to_string(dir.join("problem.pddl")).expect("problem written");
     assert!(domain.contains("(:action pickandplace"), "{domain}");
@@ -141,7 +142,7 @@ fn export_writes_both_files_and_refuses_to_overwrite() {
     let again = asmplan(&["export", "examples/butt.asm", "--pddl", dir_s]);
     assert_eq!(code(&again), 2, "refuses: {}", stderr(&again));
     assert!(
-        stderr(&again).contains("refusing to overwrite"),
+        stderr(&again).contains("exists; pass --force to overwrite it"),
         "{}",
         stderr(&again)
     );

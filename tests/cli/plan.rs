@@ -72,7 +72,9 @@ fn json_has_the_steps_and_the_engine() {
     assert_eq!(v["engine"], "graphplan");
     assert_eq!(v["optimal"], true);
     assert_eq!(v["n_steps"], 6);
-    assert_eq!(v["steps"][0][0]["action"], "Mount");
+    assert_eq!(v["schema"], 1);
+    assert_eq!(v["steps"][0]["step"], 1, "steps count from 1");
+    assert_eq!(v["steps"][0]["actions"][0]["action"], "Mount");
     assert!(v["stats"]["operators"].as_u64().is_some());
 }
 

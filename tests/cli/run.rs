@@ -77,7 +77,12 @@ fn a_bad_fault_option_is_a_usage_error() {
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("unknown kind `bend`"), "{}", stderr(&o));
     let o = asmplan(&["run", "examples/corner.asm", "--fault", "slip:nobody"]);
-    assert_eq!(code(&o), 1, "{}", stderr(&o));
+    assert_eq!(
+        code(&o),
+        2,
+        "an unknown object is a usage error too: {}",
+        stderr(&o)
+    );
     assert!(
         stderr(&o).contains("no tube named `nobody`"),
         "{}",

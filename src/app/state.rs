@@ -1,6 +1,7 @@
-//! The REPL's symbolic world: the current state as a set of ground atoms, and the tests that
-//! explain why an action is or is not applicable in it. Works on the model, not the grounded task,
-//! so that it is an independent view of what the planner assumes.
+//! The symbolic world of a problem: a state as a set of ground atoms, applying an action, and
+//! the tests that explain why an action is or is not applicable. Works on the model, not the
+//! grounded task, so that it is an independent view of what the planner assumes: the REPL steps
+//! through plans with it and `validate` checks plans made elsewhere with it.
 
 use lang::model::{Action, Condition, GroundAtom, ObjectId, PredId, Program, Term};
 use std::collections::BTreeSet;
@@ -122,4 +123,9 @@ pub fn apply(action: &Action, args: &[ObjectId], state: &mut State) {
             state.insert(a);
         }
     }
+}
+
+/// Does the ground literal hold in `state`?
+pub fn holds(lit: &lang::model::GroundLiteral, state: &State) -> bool {
+    state.contains(&(lit.atom.pred, lit.atom.args.clone())) == lit.positive
 }
