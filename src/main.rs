@@ -23,7 +23,15 @@ fn main() -> ExitCode {
                 app::exit::OK
             };
             let text = e.render().to_string();
-            if e.use_stderr() {
+            // `--json` promises one JSON document on stdout, bad flags included.
+            let argv: Vec<String> = std::env::args().collect();
+            if e.use_stderr() && argv.iter().any(|a| a == "--json") {
+                let command = argv.get(1).map_or("asmplan", String::as_str);
+                let first = text.lines().next().unwrap_or("bad usage");
+                let message = first.strip_prefix("error: ").unwrap_or(first);
+                let failure = app::Failure::Usage(message.to_string());
+                out::println(&failure.to_json(command).to_string());
+            } else if e.use_stderr() {
                 out::eprint(&text);
             } else {
                 out::print(&text);

@@ -119,6 +119,8 @@ pub enum Target {
     Stdout,
     /// The file to create or replace (a symlink's target when writing through one is allowed).
     File(PathBuf),
+    /// A device or a pipe, written in place.
+    Special(PathBuf),
 }
 
 impl Target {
@@ -126,7 +128,7 @@ impl Target {
     pub fn shown(&self) -> String {
         match self {
             Target::Stdout => "standard output".into(),
-            Target::File(p) => p.display().to_string(),
+            Target::File(p) | Target::Special(p) => p.display().to_string(),
         }
     }
 }
@@ -189,6 +191,10 @@ pub fn target(path: &Path, force: bool) -> Result<Target, Failure> {
                 "{shown} is a directory that is not empty; asmplan will not delete it"
             )))
         };
+    }
+    if !meta.is_file() {
+        // A device or a pipe (`/dev/null`, a FIFO): written in place, never renamed over.
+        return Ok(Target::Special(path.to_path_buf()));
     }
     if !force {
         return Err(Failure::Usage(format!(
@@ -288,16 +294,85 @@ pub fn write(target: &Target, text: &str) -> Result<(), Failure> {
             Ok(())
         }
         Target::File(p) => stage(p, text.as_bytes())?.commit(),
+        Target::Special(p) => std::fs::OpenOptions::new()
+            .write(true)
+            .open(p)
+            .and_then(|mut f| f.write_all(text.as_bytes()).and_then(|()| f.flush()))
+            .map_err(|e| Failure::Io(format!("cannot write {}: {}", p.display(), io_reason(&e)))),
     }
 }
 
 /// "wrote PATH (details)" on standard error: the one wording for every file written.
 pub fn wrote(target: &Target, details: &str) {
-    if let Target::File(p) = target {
+    if let Target::File(p) | Target::Special(p) = target {
         if details.is_empty() {
             crate::out::eprintln(&format!("wrote {}", p.display()));
         } else {
             crate::out::eprintln(&format!("wrote {} ({details})", p.display()));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(tag: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("asmplan-pipeline-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).expect("temp dir");
+        d
+    }
+
+    fn entries(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .expect("ls")
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn a_staged_file_replaces_the_target_only_on_commit() {
+        let dir = scratch("stage");
+        let dest = dir.join("out.txt");
+        std::fs::write(&dest, "previous").expect("write");
+        let staged = stage(&dest, b"new").expect("staged");
+        assert_eq!(std::fs::read_to_string(&dest).expect("read"), "previous");
+        assert_eq!(
+            entries(&dir).len(),
+            2,
+            "the staged file sits beside the target"
+        );
+        staged.discard();
+        assert_eq!(
+            entries(&dir),
+            vec!["out.txt".to_string()],
+            "discarded: nothing left"
+        );
+        assert_eq!(std::fs::read_to_string(&dest).expect("read"), "previous");
+        stage(&dest, b"new")
+            .expect("staged")
+            .commit()
+            .expect("renamed");
+        assert_eq!(std::fs::read_to_string(&dest).expect("read"), "new");
+        assert_eq!(entries(&dir), vec!["out.txt".to_string()]);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_failed_stage_leaves_nothing() {
+        let dir = scratch("fail");
+        let dest = dir.join("no/such/dir/out.txt");
+        assert!(matches!(stage(&dest, b"x"), Err(Failure::Io(_))));
+        assert!(entries(&dir).is_empty());
+        // A device is written in place and a full one is an error, not a rename over it.
+        let full = target(Path::new("/dev/full"), false).expect("a device needs no --force");
+        assert!(matches!(full, Target::Special(_)));
+        let err = write(&full, "x").expect_err("the device is full");
+        assert!(err.message().contains("no space left on device"), "{err}");
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -164,6 +164,9 @@ impl PlanReport {
                 };
                 let mut v = self.failure().map_or(Value::Null, |f| f.to_json("plan"));
                 v["outcome"] = json!(outcome);
+                if let Outcome::Unsolvable { why, .. } = &self.outcome {
+                    v["reason"] = json!(planner::render_why(&self.loaded.program, &self.task, why));
+                }
                 v["stats"] = stats_json(&self.stats);
                 return v;
             }

@@ -10,27 +10,30 @@ pub fn run(args: &CheckArgs, color: bool) -> u8 {
         Err(f) => return super::fail("check", &f, args.json, color, None),
     };
     let mut inputs = Vec::new();
-    let mut io_failed = false;
+    let mut unreadable = Vec::new();
     for r in read {
         match r {
             Ok(i) => inputs.push(i),
             Err(f) => {
                 // A missing file is one line; the other files are still checked.
-                io_failed = true;
-                if args.json {
-                    continue;
+                if !args.json {
+                    out::eprint(&f.render_text(color, None));
                 }
-                out::eprint(&f.render_text(color, None));
+                unreadable.push(f);
             }
         }
     }
     let files = app::check::check(&inputs);
     let mut code = app::check::exit_code(&files);
-    if io_failed && code == exit::OK {
+    if !unreadable.is_empty() && code == exit::OK {
         code = exit::USAGE;
     }
     if args.json {
-        out::println(&app::check::to_json(&files, code).to_string());
+        let mut doc = app::check::to_json(&files, code);
+        if let Some(f) = unreadable.first() {
+            doc["error"] = f.to_json("check")["error"].clone();
+        }
+        out::println(&doc.to_string());
         return code;
     }
     for f in &files {

@@ -50,6 +50,7 @@ fn exit_codes_as_documented() {
             6,
         ),
         (vec!["validate", "examples/corner.asm", "missing.plan"], 2),
+        (vec!["plan", "examples/corner.asm", "-o", "/dev/full"], 2),
         (vec!["repl", "missing.asm"], 2),
         (vec!["repl", bad], 1),
         (vec!["completions", "nosuchshell"], 2),

@@ -127,7 +127,11 @@ fn export_writes_both_files_and_refuses_to_overwrite() {
     let dir_s = dir.to_str().expect("utf-8 temp path");
     let out = asmplan(&["export", "examples/butt.asm", "--pddl", dir_s]);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
-    assert!(stderr(&out).starts_with("wrote "), "{}", stderr(&out));
+    assert!(
+        stderr(&out).lines().any(|l| l.starts_with("wrote ")),
+        "{}",
+        stderr(&out)
+    );
     assert!(stderr(&out).contains("domain.pddl"), "{}", stderr(&out));
     let domain = fs::read_to_string(dir.join("domain.pddl")).expect("domain written");
     let problem = fs::read_to_string(dir.join("problem.pddl")).expect("problem written");
