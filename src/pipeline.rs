@@ -189,21 +189,15 @@ pub fn plan_and_lower(
     color: bool,
     what: &str,
 ) -> Result<Lowered, u8> {
-    let opts = crate::commands::plan::options(opts).map_err(|e| {
+    let plan_opts = opts;
+    let opts = crate::commands::plan::options(plan_opts).map_err(|e| {
         eprintln!("error: {e}");
         exit::USAGE
     })?;
     let (db, program) = load(&[file.to_path_buf()], color)?;
-    let task = match planner::ground(&program) {
+    let task = match planner::ground_with(&program, &opts) {
         Ok(t) => t,
-        Err(e @ planner::GroundError::TooLarge { .. }) => {
-            eprintln!("error: {e}");
-            return Err(exit::LIMIT);
-        }
-        Err(e @ planner::GroundError::BadModel(_)) => {
-            eprintln!("error: {e}");
-            return Err(exit::INPUT);
-        }
+        Err(e) => return Err(crate::commands::plan::ground_failed(&e, plan_opts)),
     };
     let (plan, engine) = match planner::solve(&task, &opts) {
         planner::Outcome::Solved { plan, engine, .. } => (plan, engine),
@@ -216,11 +210,12 @@ pub fn plan_and_lower(
             );
             return Err(exit::UNSOLVABLE);
         }
-        planner::Outcome::LimitReached { limit, .. } => {
+        planner::Outcome::LimitReached { limit, stats } => {
             eprintln!(
                 "error: nothing to {what}: {}",
-                crate::commands::plan::limit_text(&limit)
+                crate::commands::plan::limit_report(&limit, &stats, plan_opts)
             );
+            eprint!("{}", planner::render_stats(&stats));
             return Err(exit::LIMIT);
         }
     };

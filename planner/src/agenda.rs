@@ -5,12 +5,13 @@
 
 use crate::bits::BitSet;
 use crate::budget::Budget;
-use crate::ff::{Relaxed, best_first, hill_climb};
-use crate::solve::Limit;
+use crate::relaxed::Relaxed;
+use crate::search::{best_first, hill_climb};
 use crate::task::{Fact, FactId, OpId, Operator, Task};
+use crate::vocab::Limit;
 
 /// Groups of goal indices whose goal atoms are linked through shared objects, in goal order.
-pub fn goal_groups(task: &Task) -> Vec<Vec<FactId>> {
+pub(crate) fn goal_groups(task: &Task) -> Vec<Vec<FactId>> {
     let n = task.goal.len();
     let mut parent: Vec<usize> = (0..n).collect();
     fn find(p: &mut [usize], mut x: usize) -> usize {
@@ -47,8 +48,12 @@ pub fn goal_groups(task: &Task) -> Vec<Vec<FactId>> {
     groups
 }
 
-/// Plans group by group; `Ok(None)` when there is a single group or some group fails.
-pub fn plan_by_groups(task: &Task, budget: &Budget) -> Result<Option<(Vec<OpId>, usize)>, Limit> {
+/// Plans group by group: the plan, the number of groups and the heuristic evaluations spent;
+/// `Ok(None)` when there is a single group or some group fails.
+pub(crate) fn plan_by_groups(
+    task: &Task,
+    budget: &Budget,
+) -> Result<Option<(Vec<OpId>, usize, u64)>, Limit> {
     let groups = goal_groups(task);
     if groups.len() < 2 {
         return Ok(None);
@@ -68,6 +73,7 @@ pub fn plan_by_groups(task: &Task, budget: &Budget) -> Result<Option<(Vec<OpId>,
     let mut done: Vec<FactId> = Vec::new();
     let mut fact_mark = vec![false; n];
     let mut op_mark = vec![false; task.ops.len()];
+    let mut evals = 0u64;
     for group in &groups {
         budget.check()?;
         let mut goals: Vec<FactId> = group
@@ -100,22 +106,21 @@ pub fn plan_by_groups(task: &Task, budget: &Budget) -> Result<Option<(Vec<OpId>,
         for f in &sub.init {
             start.insert(f.idx());
         }
-        let seq = match hill_climb(&sub, &mut h, &start, budget)? {
-            Some(s) => s,
-            None => match best_first(&sub, &mut h, &start, budget)? {
-                Some(s) => s,
-                None => return Ok(None),
-            },
+        let found = match hill_climb(&sub, &mut h, &start, budget)? {
+            Some(s) => Some(s),
+            None => best_first(&sub, &mut h, &start, budget)?,
         };
+        evals += h.evals;
+        let Some(seq) = found else { return Ok(None) };
         for o in seq {
             let full = OpId(back[o.idx()]);
-            state = crate::bfs::apply(task, &state, &[full]);
+            state = crate::task::apply(task, &state, &[full]);
             plan.push(full);
         }
         done.extend(group.iter().copied());
     }
     if task.goal.iter().all(|g| state.contains(g.idx())) {
-        Ok(Some((plan, groups.len())))
+        Ok(Some((plan, groups.len(), evals)))
     } else {
         Ok(None)
     }

@@ -5,8 +5,10 @@
 use crate::bits::BitSet;
 use crate::budget::Budget;
 use crate::pack::pack;
-use crate::solve::{Engine, Limit, Options, Outcome, Stats, Why, limit, solved, unsolvable};
-use crate::task::{OpId, Plan, Task};
+use crate::task::{OpId, Plan, Task, apply};
+use crate::vocab::{
+    Engine, Limit, Options, Outcome, Stats, Structure, Why, limit, solved, unsolvable,
+};
 use std::collections::{HashMap, VecDeque};
 use std::time::Instant;
 
@@ -19,6 +21,8 @@ pub enum Reference {
     NoPlan { states: usize },
     /// More than the allowed number of states.
     TooBig,
+    /// The search's plan failed validation (a bug in the reference): withheld.
+    Fault(String),
 }
 
 fn initial(task: &Task) -> BitSet {
@@ -37,24 +41,8 @@ fn applicable(task: &Task, s: &BitSet, o: OpId) -> bool {
     task.op(o).pre.iter().all(|p| s.contains(p.idx()))
 }
 
-/// Applies a set of operators at once: all deletes, then all adds.
-pub fn apply(task: &Task, s: &BitSet, ops: &[OpId]) -> BitSet {
-    let mut n = s.clone();
-    for &o in ops {
-        for d in &task.op(o).del {
-            n.remove(d.idx());
-        }
-    }
-    for &o in ops {
-        for a in &task.op(o).add {
-            n.insert(a.idx());
-        }
-    }
-    n
-}
-
 /// Breadth-first search where each step is one operator: a plan with the fewest actions.
-pub fn sequential(task: &Task, max_states: usize) -> Reference {
+pub(crate) fn sequential(task: &Task, max_states: usize) -> Reference {
     search(task, max_states, |task, s| {
         (0..task.ops.len() as u32)
             .map(OpId)
@@ -66,7 +54,7 @@ pub fn sequential(task: &Task, max_states: usize) -> Reference {
 
 /// Breadth-first search where each step is any non-empty set of applicable, pairwise
 /// non-conflicting operators: a plan with the fewest parallel steps. Exponential; tiny tasks.
-pub fn parallel(task: &Task, max_states: usize) -> Reference {
+pub(crate) fn parallel(task: &Task, max_states: usize) -> Reference {
     search(task, max_states, |task, s| {
         let app: Vec<OpId> = (0..task.ops.len() as u32)
             .map(OpId)
@@ -127,12 +115,14 @@ fn search(
     }
 }
 
-/// `--engine bfs`: the sequential reference, its plan packed into parallel steps.
-pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
+/// `--engine bfs`: the sequential reference, its plan packed into parallel steps. The state
+/// table is capped at what the memory budget holds.
+pub(crate) fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
     let t0 = Instant::now();
-    let cap = opts.max_memory_mb.map_or(2_000_000, |mb| {
-        (mb << 20) / (task.facts.len() / 8 + 64).max(1)
-    });
+    // A stored state: the key, a parent copy, the queue entry and the step list.
+    let per_state = task.facts.len().div_ceil(64) * 24 + 128;
+    let room = budget.max_bytes.saturating_sub(budget.base_bytes);
+    let cap = (room / per_state).max(1);
     if let Err(l) = budget.check() {
         return limit(l, stats);
     }
@@ -145,7 +135,7 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
                 .attempts
                 .push((Engine::Bfs, format!("plan of {} actions", plan.n_actions())));
             let packed = pack(task, &plan.linearize());
-            solved(packed, Engine::Bfs, false, stats)
+            solved(packed, Engine::Bfs, stats)
         }
         Reference::NoPlan { states } => {
             stats.nodes += states as u64;
@@ -160,13 +150,24 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
                 stats,
             )
         }
-        Reference::TooBig => {
+        Reference::Fault(f) => {
             stats
                 .attempts
-                .push((Engine::Bfs, format!("more than {cap} states")));
+                .push((Engine::Bfs, format!("internal error: {f}")));
+            limit(Limit::EngineFault, stats)
+        }
+        Reference::TooBig => {
+            stats.nodes += cap as u64;
+            stats
+                .attempts
+                .push((Engine::Bfs, format!("stopped after {cap} states")));
             limit(
                 Limit::Memory {
-                    mb: opts.max_memory_mb.unwrap_or(0),
+                    budget: budget.max_bytes,
+                    needed: budget
+                        .base_bytes
+                        .saturating_add(cap.saturating_add(1).saturating_mul(per_state)),
+                    what: Structure::SearchStates,
                 },
                 stats,
             )

@@ -1,44 +1,52 @@
-//! The limits one solve runs under: a deadline, a cancellation flag, a memory bound.
-//! Knows nothing of search; engines call `check` now and then.
+//! The limits one solve runs under: a deadline on the options' clock, a cancellation flag, a
+//! memory bound that every growing structure is compared with before it is allocated, and an
+//! optional budget of work (search nodes) that makes hand-overs deterministic.
+//! Knows nothing of search; engines call `check`, `check_memory` and `spend`.
 
-use crate::solve::Limit;
+use crate::vocab::{Clock, Limit, Options, Structure};
+use std::cell::Cell;
+use std::rc::Rc;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
-/// A deadline, a cancel flag and a memory bound, checked cheaply.
+/// A deadline, a cancel flag, a memory bound and a work budget, checked cheaply.
 #[derive(Clone, Debug)]
 pub struct Budget {
-    pub start: Instant,
-    pub deadline: Option<Instant>,
-    pub cancel: Option<Arc<AtomicBool>>,
-    /// Bytes the search structures may take.
-    pub max_bytes: Option<usize>,
+    clock: Clock,
+    timeout: Option<Duration>,
+    cancel: Option<Arc<AtomicBool>>,
+    /// Bytes the structures that grow with the task may take in all.
+    pub max_bytes: usize,
+    /// Bytes already taken by what the engine did not allocate itself (the task).
+    pub base_bytes: usize,
+    /// Search nodes this budget allows (`None`: unbounded), and the nodes spent.
+    max_nodes: Option<u64>,
+    nodes: Cell<u64>,
+    /// The largest total ever checked against `max_bytes`, shared with derived budgets.
+    peak: Rc<Cell<usize>>,
 }
 
 impl Budget {
-    pub fn new(
-        timeout: Option<Duration>,
-        cancel: Option<Arc<AtomicBool>>,
-        max_memory_mb: Option<usize>,
-    ) -> Budget {
-        let start = Instant::now();
+    pub fn new(opts: &Options) -> Budget {
         Budget {
-            start,
-            deadline: timeout.map(|t| start + t),
-            cancel,
-            max_bytes: max_memory_mb.map(|m| m.saturating_mul(1 << 20)),
+            clock: opts.clock.clone(),
+            timeout: opts.timeout,
+            cancel: opts.cancel.clone(),
+            max_bytes: opts.memory_budget_bytes(),
+            base_bytes: 0,
+            max_nodes: None,
+            nodes: Cell::new(0),
+            peak: Rc::new(Cell::new(0)),
         }
     }
 
-    /// A budget ending at the earlier of this one's deadline and `now + slice`.
-    pub fn slice(&self, slice: Duration) -> Budget {
-        let end = Instant::now() + slice;
+    /// The same limits with a budget of `nodes` search nodes (counted from zero).
+    pub fn with_work(&self, nodes: u64) -> Budget {
         Budget {
-            start: self.start,
-            deadline: Some(self.deadline.map_or(end, |d| d.min(end))),
-            cancel: self.cancel.clone(),
-            max_bytes: self.max_bytes,
+            max_nodes: Some(nodes),
+            nodes: Cell::new(0),
+            ..self.clone()
         }
     }
 
@@ -51,22 +59,42 @@ impl Budget {
         {
             return Err(Limit::Cancelled);
         }
-        if self.deadline.is_some_and(|d| Instant::now() >= d) {
-            return Err(Limit::Time);
+        if let Some(t) = self.timeout
+            && self.clock.elapsed() >= t
+        {
+            return Err(Limit::Time { timeout: t });
         }
         Ok(())
     }
 
-    /// Fails with `Limit::Memory` when `bytes` exceeds the bound.
-    pub fn check_memory(&self, bytes: usize) -> Result<(), Limit> {
-        match self.max_bytes {
-            Some(m) if bytes > m => Err(Limit::Memory { mb: m >> 20 }),
+    /// Fails with `Limit::Memory` when `what`, at `bytes`, would take the total past the bound.
+    pub fn check_memory(&self, what: Structure, bytes: usize) -> Result<(), Limit> {
+        let total = self.base_bytes.saturating_add(bytes);
+        if total > self.peak.get() {
+            self.peak.set(total);
+        }
+        if total > self.max_bytes {
+            return Err(Limit::Memory {
+                budget: self.max_bytes,
+                needed: total,
+                what,
+            });
+        }
+        Ok(())
+    }
+
+    /// Counts `n` search nodes; past the work budget, `Limit::Work`.
+    pub fn spend(&self, n: u64) -> Result<(), Limit> {
+        let spent = self.nodes.get().saturating_add(n);
+        self.nodes.set(spent);
+        match self.max_nodes {
+            Some(max) if spent > max => Err(Limit::Work { nodes: max }),
             _ => Ok(()),
         }
     }
 
-    pub fn remaining(&self) -> Option<Duration> {
-        self.deadline
-            .map(|d| d.saturating_duration_since(Instant::now()))
+    /// The largest total size checked so far.
+    pub fn peak_bytes(&self) -> usize {
+        self.peak.get()
     }
 }

@@ -2,8 +2,8 @@
 //! for "no plan" naming goal atoms (also as a `Diagnostic` on the goals' spans), statistics.
 //! Knows nothing of terminals or JSON; the root prints what this returns.
 
-use crate::solve::{Stats, Why};
 use crate::task::{FactId, Plan, Task};
+use crate::vocab::{Limit, Stats, Why};
 use lang::Diagnostic;
 use lang::model::Program;
 
@@ -173,17 +173,27 @@ pub fn render_stats(stats: &Stats) -> String {
             "graph          {} levels (levelled off {off}), {} mutex pairs, {:.1} MiB\n",
             stats.levels,
             stats.mutex_pairs,
-            stats.graph_bytes as f64 / (1 << 20) as f64
-        ));
-        out.push_str(&format!(
-            "lower bound    {} steps (resource landmarks)\n",
-            stats.lower_bound
+            mib(stats.graph_bytes)
         ));
     }
+    let b = &stats.bounds;
+    out.push_str(&format!(
+        "bounds         lower {} ({}), upper {}{}\n",
+        b.lower,
+        b.source.name(),
+        b.upper.map_or("none".to_string(), |u| u.to_string()),
+        if b.met() { ": optimal" } else { "" }
+    ));
     out.push_str(&format!(
         "search         {} nodes, {} memo hits, {} memo entries\n",
         stats.nodes, stats.memo_hits, stats.memo_size
     ));
+    if stats.peak_bytes > 0 {
+        out.push_str(&format!(
+            "memory         {:.1} MiB at most in the budgeted structures\n",
+            mib(stats.peak_bytes)
+        ));
+    }
     for (engine, note) in &stats.attempts {
         out.push_str(&format!("engine {:<8} {note}\n", engine.name()));
     }
@@ -194,4 +204,54 @@ pub fn render_stats(stats: &Stats) -> String {
         .collect();
     out.push_str(&format!("time           {}\n", phases.join(", ")));
     out
+}
+
+fn mib(bytes: usize) -> f64 {
+    bytes as f64 / (1 << 20) as f64
+}
+
+/// Which limit stopped the search and how far it got, in one sentence (the root adds how to
+/// raise the limit).
+pub fn limit_progress(limit: &Limit, stats: &Stats) -> String {
+    let what = match limit {
+        Limit::Time { timeout } => format!("time limit of {:.3} s reached", timeout.as_secs_f64()),
+        Limit::Steps { max } => format!("no plan within {max} steps"),
+        Limit::Memory {
+            budget,
+            needed,
+            what,
+        } => format!(
+            "memory budget of {:.0} MiB reached: {} would need {:.1} MiB in all",
+            mib(*budget),
+            what.name(),
+            mib(*needed)
+        ),
+        Limit::Cancelled => "cancelled".to_string(),
+        Limit::Work { nodes } => format!("work budget of {nodes} search nodes spent"),
+        Limit::EngineFault => {
+            "internal error: the engine's plan failed validation and was withheld".to_string()
+        }
+    };
+    let mut got = Vec::new();
+    if stats.ops > 0 {
+        got.push(format!("{} operators grounded", stats.ops));
+    }
+    if stats.levels > 0 {
+        got.push(format!("{} graph levels", stats.levels));
+    }
+    if stats.nodes > 0 {
+        got.push(format!("{} search nodes", stats.nodes));
+    }
+    if stats.bounds.lower > 0 {
+        got.push(format!(
+            "no plan has fewer than {} steps ({})",
+            stats.bounds.lower,
+            stats.bounds.source.name()
+        ));
+    }
+    if got.is_empty() {
+        what
+    } else {
+        format!("{what}; so far: {}", got.join(", "))
+    }
 }

@@ -5,8 +5,8 @@
 
 use crate::bits::{BitMatrix, BitSet};
 use crate::budget::Budget;
-use crate::solve::Limit;
 use crate::task::{FactId, OpId, Task};
+use crate::vocab::{Limit, Structure};
 
 /// Facts reachable from the initial state ignoring deletes.
 pub fn relaxed_reachable(task: &Task) -> BitSet {
@@ -73,8 +73,13 @@ pub struct Graph<'t> {
 }
 
 impl<'t> Graph<'t> {
-    pub fn new(task: &'t Task) -> Graph<'t> {
+    /// Level 0, once its size and that of the first extension are known to fit the budget.
+    pub fn new(task: &'t Task, budget: &Budget) -> Result<Graph<'t>, Limit> {
         let n = task.facts.len();
+        budget.check_memory(
+            Structure::PlanningGraph,
+            Graph::bytes_per_level(n).saturating_mul(4),
+        )?;
         let mut facts = BitSet::new(n);
         let mut nonmutex = BitMatrix::new(n);
         let mut fact_level = vec![u32::MAX; n];
@@ -103,7 +108,7 @@ impl<'t> Graph<'t> {
                 .filter(|r| task.ops.iter().all(|o| o.resources.contains(r)))
                 .collect()
         });
-        Graph {
+        Ok(Graph {
             task,
             pairs_possible: common.is_empty() && task.ops.len() > 1,
             levels: vec![Level { facts, nonmutex }],
@@ -112,13 +117,16 @@ impl<'t> Graph<'t> {
             achievers,
             level_off: None,
             available: Vec::new(),
-        }
+        })
     }
 
-    /// Bytes one level takes for a task of `n_facts` facts.
+    /// Bytes one level takes for a task of `n_facts` facts (saturating: a size past the
+    /// address space is simply too large).
     pub fn bytes_per_level(n_facts: usize) -> usize {
         let rw = n_facts.div_ceil(64);
-        rw * rw * 64 * 8 + rw * 8
+        rw.saturating_mul(rw)
+            .saturating_mul(64 * 8)
+            .saturating_add(rw * 8)
     }
 
     /// Bytes one more level would take.
@@ -129,7 +137,14 @@ impl<'t> Graph<'t> {
     }
 
     pub fn bytes(&self) -> usize {
-        self.levels.len() * self.level_bytes()
+        self.levels.len().saturating_mul(self.level_bytes())
+    }
+
+    /// Per-fact and per-operator tables that do not grow with the levels.
+    fn fixed_bytes(&self) -> usize {
+        let facts = self.task.facts.len() * (4 + 24);
+        let ops = self.task.ops.len() * (4 + 4 + 4);
+        facts + ops
     }
 
     /// Fact levels built so far minus one (the highest level index).
@@ -203,7 +218,21 @@ impl<'t> Graph<'t> {
     pub fn build_to(&mut self, level: usize, budget: &Budget) -> Result<(), Limit> {
         while self.levels.len() <= level && self.level_off.is_none() {
             budget.check()?;
-            budget.check_memory(self.bytes() + 3 * self.level_bytes())?;
+            // The new level, the witness matrix and the union's working copy, plus one
+            // compatibility row per available operator.
+            let n_ops = self.task.ops.len();
+            let compat = if self.pairs_possible {
+                n_ops.saturating_mul(self.task.facts.len().div_ceil(64) * 8 + 24)
+            } else {
+                0
+            };
+            budget.check_memory(
+                Structure::PlanningGraph,
+                self.bytes()
+                    .saturating_add(self.level_bytes().saturating_mul(3))
+                    .saturating_add(compat)
+                    .saturating_add(self.fixed_bytes()),
+            )?;
             self.extend(budget)?;
         }
         Ok(())

@@ -1,59 +1,29 @@
 //! Graphplan: backward search over the planning graph, level by level, with memoised failing
 //! goal sets, goal ordering by level, a resource-landmark lower bound that both picks the
 //! first level worth searching and prunes goal sets inside the search, and the Blum & Furst
-//! termination test (memo stable after level-off ⇒ no plan). Plans it returns are step-optimal.
+//! termination test (memo stable after level-off ⇒ no plan). Plans it returns are step-optimal;
+//! every level it fails at raises the proven lower bound. The graph and the memo are sized
+//! against the memory budget before they grow.
 
 use crate::budget::Budget;
 use crate::graph::Graph;
 use crate::landmarks::ResourceBound;
-use crate::solve::{Engine, Limit, Options, Outcome, Stats, Why, limit, solved, unsolvable};
 use crate::task::{FactId, OpId, Plan, Task};
+use crate::vocab::{
+    BoundSource, Engine, Limit, Options, Outcome, Stats, Structure, Why, limit, solved, unsolvable,
+};
 use std::collections::HashSet;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// Runs Graphplan to a proven answer or a limit.
-pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
-    let t0 = Instant::now();
-    // Level 0 and the two working matrices of the first extension must fit.
-    if let Err(l) = budget.check_memory(4 * Graph::bytes_per_level(task.facts.len())) {
-        stats.attempts.push((
-            Engine::Graphplan,
-            format!("planning graph would not fit: {l:?}"),
-        ));
-        return limit(l, stats);
-    }
-    let mut bound = ResourceBound::new(task);
-    let lb = bound.bound(&task.goal);
-    stats.lower_bound = lb;
-    stats.phase("landmarks", t0);
-    let mut search = Search {
-        task,
-        graph: Graph::new(task),
-        bound,
-        memo: Vec::new(),
-        plain_memo: Vec::new(),
-        use_bound: true,
-        steps: Vec::new(),
-        nodes: 0,
-        memo_hits: 0,
-        budget,
-    };
-    let result = search.solve(opts, stats, lb);
-    stats.levels = search.graph.last() + 1;
-    stats.level_off = search.graph.level_off();
-    stats.mutex_pairs = search.graph.mutex_pairs(search.graph.last());
-    stats.graph_bytes = search.graph.bytes();
-    stats.nodes += search.nodes;
-    stats.memo_hits += search.memo_hits;
-    stats.memo_size = search.memo.iter().map(HashSet::len).sum::<usize>()
-        + search.plain_memo.iter().map(HashSet::len).sum::<usize>();
-    match result {
+pub(crate) fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
+    match levels(task, opts.max_steps, None, None, budget, stats) {
         Ok(Answer::Plan(plan)) => {
             stats.attempts.push((
                 Engine::Graphplan,
                 format!("plan in {} steps, optimal", plan.steps.len()),
             ));
-            solved(plan, Engine::Graphplan, true, stats)
+            solved(plan, Engine::Graphplan, stats)
         }
         Ok(Answer::NoPlan(why)) => {
             stats
@@ -62,18 +32,81 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
             let why = minimise(task, why, budget);
             unsolvable(why, stats)
         }
-        Err(l) => {
-            stats
-                .attempts
-                .push((Engine::Graphplan, format!("stopped: {l:?}")));
-            limit(l, stats)
+        Ok(Answer::NoneBelow(t)) => {
+            // Only reachable with a ceiling, which `run` does not set.
+            limit(Limit::Steps { max: t }, stats)
         }
+        Err(l) => limit(l, stats),
     }
 }
 
-enum Answer {
+/// What a search over levels ended with.
+pub(crate) enum Answer {
+    /// A step-optimal plan.
     Plan(Plan),
     NoPlan(Why),
+    /// No plan has fewer than this many steps (the ceiling was reached).
+    NoneBelow(usize),
+}
+
+/// Searches levels from the lower bound up, stopping below `ceiling` steps when given (a plan
+/// of that length is known) or past `max_steps`. Fills in the graph, memo and bound figures
+/// of `stats` whichever way it ends; a limit is noted with how far the search got.
+pub(crate) fn levels(
+    task: &Task,
+    max_steps: Option<usize>,
+    ceiling: Option<usize>,
+    bound: Option<ResourceBound>,
+    budget: &Budget,
+    stats: &mut Stats,
+) -> Result<Answer, Limit> {
+    let t0 = Instant::now();
+    let graph = match Graph::new(task, budget) {
+        Ok(g) => g,
+        Err(l) => {
+            stats.attempts.push((
+                Engine::Graphplan,
+                "stopped before building the planning graph".into(),
+            ));
+            return Err(l);
+        }
+    };
+    let mut bound = bound.unwrap_or_else(|| ResourceBound::new(task));
+    let lb = bound.bound(&task.goal);
+    stats.bounds.raise(lb, BoundSource::ResourceLandmarks);
+    stats.phase("landmarks", t0);
+    let mut search = Search {
+        task,
+        graph,
+        bound,
+        memo: Vec::new(),
+        plain_memo: Vec::new(),
+        memo_bytes: 0,
+        use_bound: true,
+        steps: Vec::new(),
+        nodes: 0,
+        memo_hits: 0,
+        budget,
+    };
+    let result = search.solve(max_steps, ceiling, stats, lb);
+    stats.levels = search.graph.last() + 1;
+    stats.level_off = search.graph.level_off();
+    stats.mutex_pairs = search.graph.mutex_pairs(search.graph.last());
+    stats.graph_bytes = search.graph.bytes();
+    stats.nodes += search.nodes;
+    stats.memo_hits += search.memo_hits;
+    stats.memo_size = search.memo.iter().map(HashSet::len).sum::<usize>()
+        + search.plain_memo.iter().map(HashSet::len).sum::<usize>();
+    if result.is_err() {
+        stats.attempts.push((
+            Engine::Graphplan,
+            format!(
+                "stopped at {} graph levels, {} nodes; no plan has fewer than {} steps",
+                stats.levels, search.nodes, stats.bounds.lower
+            ),
+        ));
+    }
+    result
 }
 
 struct Search<'t, 'b> {
@@ -84,6 +117,8 @@ struct Search<'t, 'b> {
     memo: Vec<HashSet<Box<[u32]>>>,
     /// Failures found without the resource bound: these alone feed the termination test.
     plain_memo: Vec<HashSet<Box<[u32]>>>,
+    /// Estimated bytes of both memos, checked against the budget on every insertion.
+    memo_bytes: usize,
     use_bound: bool,
     steps: Vec<Vec<OpId>>,
     nodes: u64,
@@ -98,47 +133,75 @@ enum Choice {
 }
 
 impl Search<'_, '_> {
-    fn solve(&mut self, opts: &Options, stats: &mut Stats, lb: usize) -> Result<Answer, Limit> {
+    fn build(&mut self, level: usize, graph_time: &mut Duration) -> Result<(), Limit> {
+        let g0 = Instant::now();
+        let r = self.graph.build_to(level, self.budget).and_then(|()| {
+            self.budget
+                .check_memory(Structure::Memo, self.memo_bytes + self.graph.bytes())
+        });
+        *graph_time += g0.elapsed();
+        r
+    }
+
+    fn solve(
+        &mut self,
+        max_steps: Option<usize>,
+        ceiling: Option<usize>,
+        stats: &mut Stats,
+        lb: usize,
+    ) -> Result<Answer, Limit> {
         let goals: Vec<FactId> = sorted(self.task.goal.clone());
-        let mut graph_time = std::time::Duration::ZERO;
+        let mut graph_time = Duration::ZERO;
+        let search_start = Instant::now();
+        let result = self.levels(&goals, max_steps, ceiling, stats, lb, &mut graph_time);
+        stats.phases.push(("graph".into(), graph_time));
+        stats.phase("search", search_start);
+        result
+    }
+
+    fn levels(
+        &mut self,
+        goals: &[FactId],
+        max_steps: Option<usize>,
+        ceiling: Option<usize>,
+        stats: &mut Stats,
+        lb: usize,
+        graph_time: &mut Duration,
+    ) -> Result<Answer, Limit> {
         let mut t = 1usize.max(lb);
         // The first level where every goal is present and no two are mutex.
         let mut level = 0usize;
         loop {
-            let g0 = Instant::now();
-            self.graph.build_to(level, self.budget)?;
-            graph_time += g0.elapsed();
-            if self.goals_ok(&goals, level) {
+            self.build(level, graph_time)?;
+            if self.goals_ok(goals, level) {
                 break;
             }
             if let Some(off) = self.graph.level_off()
                 && level >= off
             {
-                stats.phases.push(("graph".into(), graph_time));
-                let pairs = self.mutex_goal_pairs(&goals, off);
+                let pairs = self.mutex_goal_pairs(goals, off);
                 return Ok(Answer::NoPlan(Why::Mutex { pairs }));
             }
             level += 1;
+            stats.bounds.raise(level, BoundSource::GraphLevel);
         }
         t = t.max(level);
-        let search_start = Instant::now();
         let mut last_plain: Option<usize> = None;
         loop {
-            if let Some(max) = opts.max_steps
+            if let Some(c) = ceiling
+                && t >= c
+            {
+                return Ok(Answer::NoneBelow(t));
+            }
+            if let Some(max) = max_steps
                 && t > max
             {
-                stats.phases.push(("graph".into(), graph_time));
-                stats.phase("search", search_start);
                 return Err(Limit::Steps { max });
             }
-            let g0 = Instant::now();
-            self.graph.build_to(t, self.budget)?;
-            graph_time += g0.elapsed();
+            self.build(t, graph_time)?;
             self.use_bound = true;
             self.steps.clear();
-            if self.extract(&goals, t)? {
-                stats.phases.push(("graph".into(), graph_time));
-                stats.phase("search", search_start);
+            if self.extract(goals, t)? {
                 return Ok(Answer::Plan(Plan {
                     steps: std::mem::take(&mut self.steps),
                 }));
@@ -150,26 +213,24 @@ impl Search<'_, '_> {
                 // level-off level stops growing between two consecutive stages, no plan exists.
                 self.use_bound = false;
                 self.steps.clear();
-                let found = self.extract(&goals, t)?;
+                let found = self.extract(goals, t)?;
                 self.use_bound = true;
                 if found {
-                    stats.phases.push(("graph".into(), graph_time));
-                    stats.phase("search", search_start);
                     return Ok(Answer::Plan(Plan {
                         steps: std::mem::take(&mut self.steps),
                     }));
                 }
                 let size = self.plain_memo.get(off).map_or(0, HashSet::len);
                 if last_plain == Some(size) {
-                    stats.phases.push(("graph".into(), graph_time));
-                    stats.phase("search", search_start);
                     return Ok(Answer::NoPlan(Why::Memo {
-                        goals: goals.clone(),
+                        goals: goals.to_vec(),
                         level: off,
                     }));
                 }
                 last_plain = Some(size);
             }
+            // No plan of `t` steps: a proof by search.
+            stats.bounds.raise(t + 1, BoundSource::SearchProof);
             t += 1;
         }
     }
@@ -207,7 +268,15 @@ impl Search<'_, '_> {
         any
     }
 
-    fn memo_add(&mut self, goals: &[u32], k: usize) {
+    /// Records a failing goal set, once the memo's new size is known to fit the budget.
+    fn memo_add(&mut self, goals: &[u32], k: usize) -> Result<(), Limit> {
+        // The boxed slice, its allocation header and the hash table's slot and control byte.
+        let entry = goals.len() * 4 + 16 + 16 + 9;
+        self.budget.check_memory(
+            Structure::Memo,
+            self.memo_bytes + entry + self.graph.bytes(),
+        )?;
+        self.memo_bytes += entry;
         let table = if self.use_bound {
             &mut self.memo
         } else {
@@ -217,6 +286,7 @@ impl Search<'_, '_> {
             table.resize_with(k + 1, HashSet::new);
         }
         table[k].insert(goals.into());
+        Ok(())
     }
 
     /// Can `goals` (sorted) all hold after `k` steps? Records the steps on success.
@@ -225,6 +295,7 @@ impl Search<'_, '_> {
             return Ok(goals.iter().all(|&g| self.graph.has_fact(g, 0)));
         }
         self.nodes += 1;
+        self.budget.spend(1)?;
         if self.nodes.is_multiple_of(512) {
             self.budget.check()?;
         }
@@ -233,7 +304,7 @@ impl Search<'_, '_> {
             return Ok(false);
         }
         if self.use_bound && self.bound.bound(goals) > k {
-            self.memo_add(&key, k);
+            self.memo_add(&key, k)?;
             return Ok(false);
         }
         // Hardest goals (latest to appear) first; ties by id.
@@ -303,7 +374,7 @@ impl Search<'_, '_> {
                 break;
             }
         }
-        self.memo_add(&key, k);
+        self.memo_add(&key, k)?;
         Ok(false)
     }
 
@@ -358,6 +429,10 @@ fn sorted(mut v: Vec<FactId>) -> Vec<FactId> {
     v
 }
 
+/// Nodes each trial of `minimise` may spend: a budget of work, so the explanation is the same
+/// on every machine.
+const MINIMISE_NODES: u64 = 20_000;
+
 /// Shrinks a memo proof to a minimal failing goal subset, when that is cheap.
 fn minimise(task: &Task, why: Why, budget: &Budget) -> Why {
     let Why::Memo { goals, level } = why else {
@@ -376,19 +451,13 @@ fn minimise(task: &Task, why: Why, budget: &Budget) -> Why {
             goal_src: Vec::new(),
             ..task.clone()
         };
-        let slice = budget.slice(std::time::Duration::from_millis(200));
+        let work = budget.with_work(MINIMISE_NODES);
         let mut st = Stats::default();
-        let fails = matches!(
-            run(&sub, &Options::default(), &slice, &mut st),
-            Outcome::Unsolvable {
-                why: Why::Memo { .. } | Why::Mutex { .. },
-                ..
-            }
-        );
-        if fails {
-            keep = trial;
-        } else {
-            i += 1;
+        match levels(&sub, None, None, None, &work, &mut st) {
+            Ok(Answer::NoPlan(Why::Memo { .. } | Why::Mutex { .. })) => keep = trial,
+            Ok(_) | Err(Limit::Work { .. }) => i += 1,
+            // Out of time or cancelled: the explanation so far is sound, if not minimal.
+            Err(_) => break,
         }
     }
     Why::Memo { goals: keep, level }

@@ -3,9 +3,11 @@
 //! statics and `==`/`!=` are folded away, negative preconditions become complement facts,
 //! and what is unreachable or irrelevant to the goal is pruned. Knows no search.
 
+use crate::budget::Budget;
 use crate::fxhash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::join::{AtomTable, EqTest, JoinAtom, JoinSpec, join};
 use crate::task::{Fact, FactId, Operator, Task};
+use crate::vocab::{Limit, Options, Structure};
 use lang::model::{ActionId, Condition, ObjectId, PredId, Program, Term};
 use std::fmt;
 
@@ -16,6 +18,9 @@ pub enum GroundError {
     TooLarge { ops: usize, limit: usize },
     /// The model is inconsistent (an id out of range, a wrong arity): a front-end bug.
     BadModel(String),
+    /// A limit of the options (time, memory, cancellation) stopped grounding after `ops`
+    /// operators.
+    Limit { limit: Limit, ops: usize },
 }
 
 impl fmt::Display for GroundError {
@@ -26,6 +31,17 @@ impl fmt::Display for GroundError {
                 "grounding would create more than {limit} operators (stopped at {ops}); the problem is too large"
             ),
             GroundError::BadModel(m) => write!(f, "inconsistent model: {m}"),
+            GroundError::Limit { limit, ops } => {
+                let stats = crate::vocab::Stats {
+                    ops: *ops,
+                    ..Default::default()
+                };
+                write!(
+                    f,
+                    "grounding stopped: {}",
+                    crate::explain::limit_progress(limit, &stats)
+                )
+            }
         }
     }
 }
@@ -35,9 +51,40 @@ impl std::error::Error for GroundError {}
 /// Default bound on the number of grounded operators.
 pub const MAX_OPS: usize = 5_000_000;
 
-/// Grounds with the default operator limit.
+/// Grounds with the default operator limit and the default memory budget.
 pub fn ground(program: &Program) -> Result<Task, GroundError> {
-    ground_with_limit(program, MAX_OPS)
+    ground_with(program, &Options::default())
+}
+
+/// Grounds under the limits of `opts`: its clock and timeout, cancellation, and its memory
+/// budget, against which the operator table is sized as it grows.
+pub fn ground_with(program: &Program, opts: &Options) -> Result<Task, GroundError> {
+    ground_within(program, MAX_OPS, &Budget::new(opts))
+}
+
+/// Grounds, stopping with `TooLarge` past `max_ops` operators.
+pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, GroundError> {
+    ground_within(program, max_ops, &Budget::new(&Options::default()))
+}
+
+/// Bytes one operator takes at the peak of grounding: its raw form and its key in the set of
+/// instances seen during the fixpoint, then its STRIPS form and its `Task` operator while
+/// compiling (measured on the welding cells; see docs/benchmarks.md).
+const GROUND_BYTES_PER_OP: usize = 900;
+/// Bytes one interned atom takes (list entry, map key and slot).
+const GROUND_BYTES_PER_ATOM: usize = 160;
+
+fn ground_check(budget: &Budget, ops: usize, atoms: usize) -> Result<(), GroundError> {
+    budget
+        .check()
+        .and_then(|()| {
+            budget.check_memory(
+                Structure::Operators,
+                ops.saturating_mul(GROUND_BYTES_PER_OP)
+                    .saturating_add(atoms.saturating_mul(GROUND_BYTES_PER_ATOM)),
+            )
+        })
+        .map_err(|limit| GroundError::Limit { limit, ops })
 }
 
 type AtomId = u32;
@@ -123,8 +170,7 @@ fn check_model(program: &Program) -> Result<(), GroundError> {
     Ok(())
 }
 
-/// Grounds, stopping with `TooLarge` past `max_ops` operators.
-pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, GroundError> {
+fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<Task, GroundError> {
     check_model(program)?;
     let dom = &program.domain;
     let prob = &program.problem;
@@ -284,7 +330,18 @@ pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, Grou
                     .all(|e| !negated_somewhere[e.atom.pred.idx()]);
             let mut found: Vec<Vec<ObjectId>> = Vec::new();
             let mut over = false;
+            let mut stopped: Option<GroundError> = None;
+            let mut calls = 0u32;
+            let n_atoms = atoms.list.len();
             let mut collect = |args: &[ObjectId]| {
+                // The clock and the growing table, now and then: a join can run long.
+                calls = calls.wrapping_add(1);
+                if calls.is_multiple_of(4096)
+                    && let Err(e) = ground_check(budget, raw.len() + found.len(), n_atoms)
+                {
+                    stopped = Some(e);
+                    return false;
+                }
                 if seen.contains(&(action_id, args.to_vec())) {
                     return true;
                 }
@@ -323,6 +380,9 @@ pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, Grou
             } else {
                 join(&spec, &base, &mut collect);
             }
+            if let Some(e) = stopped {
+                return Err(e);
+            }
             if over {
                 return Err(GroundError::TooLarge {
                     ops: raw.len() + found.len(),
@@ -330,6 +390,7 @@ pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, Grou
                 });
             }
             drop(base);
+            ground_check(budget, raw.len() + found.len(), atoms.list.len())?;
             for args in found {
                 let mut op = RawOp {
                     action: action_id,
@@ -367,6 +428,7 @@ pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, Grou
             break;
         }
     }
+    ground_check(budget, raw.len(), atoms.list.len())?;
     Ok(compile(program, &atoms, &raw, &init_atoms, &fluent))
 }
 

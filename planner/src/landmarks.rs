@@ -172,15 +172,6 @@ impl ResourceBound {
         }
     }
 
-    /// Number of landmarks found.
-    pub fn len(&self) -> usize {
-        self.lm_resource.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.lm_resource.is_empty()
-    }
-
     /// A lower bound on the steps any plan needs to make all of `facts` true together.
     pub fn bound(&mut self, facts: &[FactId]) -> usize {
         if self.n_resources == 0 || self.lm_resource.is_empty() {

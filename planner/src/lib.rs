@@ -1,29 +1,39 @@
 //! The planner: grounds a checked `lang::model::Program` into a STRIPS `Task`, builds the
-//! planning graph, searches it (Graphplan; FF-style fallback; BFS reference), validates plans.
+//! planning graph, searches it (Graphplan; FF-style; BFS reference), validates plans.
+//! `solve` is the one door to the engines, which are private; the vocabulary sits below them.
 //! It never sees syntax trees, Rhai or physics, and does no IO.
 
 #![deny(clippy::unwrap_used, clippy::expect_used)]
 
 mod agenda;
-pub mod bfs;
+mod bfs;
 mod bits;
 mod budget;
 mod explain;
-pub mod ff;
+mod ff;
 pub(crate) mod fxhash;
-pub mod graph;
-pub mod graphplan;
+mod graph;
+mod graphplan;
 mod ground;
 mod join;
-pub mod landmarks;
+mod landmarks;
 pub mod pack;
+pub mod reference;
+mod relaxed;
+mod search;
 mod solve;
 pub mod task;
 mod validate;
+mod vocab;
 
-pub use budget::Budget;
-pub use explain::{describe_fact, outcome_diagnostic, render_plan, render_stats, render_why};
-pub use ground::{GroundError, MAX_OPS, ground, ground_with_limit};
-pub use solve::{ENGINES, Engine, Limit, Options, Outcome, Stats, Why, solve};
+pub use explain::{
+    describe_fact, limit_progress, outcome_diagnostic, render_plan, render_stats, render_why,
+};
+pub use ground::{GroundError, MAX_OPS, ground, ground_with, ground_with_limit};
+pub use solve::{AUTO_WORK_NODES, ENGINES, solve};
 pub use task::{Fact, FactId, OpId, Operator, Plan, Task};
 pub use validate::{PlanFault, validate};
+pub use vocab::{
+    BoundSource, Bounds, Clock, DEFAULT_MAX_MEMORY_MB, Engine, Limit, MAX_TIMEOUT_SECS, Options,
+    Outcome, Stats, Structure, Why,
+};

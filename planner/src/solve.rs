@@ -1,161 +1,45 @@
-//! The planner's front door: options, outcomes, statistics, and `solve`, which checks the
-//! trivial cases and dispatches to an engine through a name → function table.
-//! Every plan it returns has passed `validate`.
+//! The planner's one door: `solve` answers the trivial cases, computes the lower bound,
+//! dispatches to an engine through a name → function table, and gates every plan through
+//! `validate`, settling "optimal" from the bounds. `auto` is cheap first: FF with packing,
+//! then step-optimal search between the bounds within a budget of work.
 
 use crate::budget::Budget;
+use crate::landmarks::ResourceBound;
 use crate::task::{FactId, Plan, Task};
+use crate::vocab::{
+    BoundSource, Engine, Limit, Options, Outcome, Stats, Why, limit, solved, unsolvable,
+};
 use crate::{bfs, ff, graphplan, validate};
-use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
-use std::time::{Duration, Instant};
-
-/// Which search answers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum Engine {
-    /// Graphplan within a budget, then the FF-style engine.
-    #[default]
-    Auto,
-    Graphplan,
-    Ff,
-    /// Breadth-first search over states: the reference, for tiny problems.
-    Bfs,
-}
-
-impl Engine {
-    pub fn name(self) -> &'static str {
-        match self {
-            Engine::Auto => "auto",
-            Engine::Graphplan => "graphplan",
-            Engine::Ff => "ff",
-            Engine::Bfs => "bfs",
-        }
-    }
-}
-
-#[derive(Clone, Debug, Default)]
-pub struct Options {
-    pub engine: Engine,
-    /// The plan must have the fewest parallel steps, proven (Graphplan only).
-    pub optimal: bool,
-    pub timeout: Option<Duration>,
-    pub max_steps: Option<usize>,
-    pub max_memory_mb: Option<usize>,
-    /// Set to true from another thread (Ctrl-C) to stop the search.
-    pub cancel: Option<Arc<AtomicBool>>,
-}
-
-/// Which limit stopped the search.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Limit {
-    Time,
-    Steps {
-        max: usize,
-    },
-    Memory {
-        mb: usize,
-    },
-    Cancelled,
-    /// An engine produced a plan that failed validation (a bug); the plan was withheld.
-    EngineFault,
-}
-
-/// Why there is no plan: proofs, with the goals they are about.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Why {
-    /// No sequence of actions can ever make these goal facts true (even ignoring deletes).
-    Unreachable { goals: Vec<FactId> },
-    /// These goal pairs stay mutually exclusive in the planning graph after it levels off.
-    Mutex { pairs: Vec<(FactId, FactId)> },
-    /// The graph levelled off and the memo of failing goal sets stopped growing (Blum & Furst):
-    /// these goals cannot hold together. `goals` is a minimal failing subset when found.
-    Memo { goals: Vec<FactId>, level: usize },
-    /// Every reachable state was explored and none satisfies these goals.
-    Exhausted { goals: Vec<FactId>, states: usize },
-}
-
-/// Figures for the statistics line and the benchmarks.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Stats {
-    pub facts: usize,
-    pub ops: usize,
-    /// Planning-graph fact levels built.
-    pub levels: usize,
-    pub level_off: Option<usize>,
-    /// Fact mutex pairs at the last level built.
-    pub mutex_pairs: usize,
-    /// Admissible lower bound on the number of steps (resource landmarks).
-    pub lower_bound: usize,
-    /// Search nodes (goal sets or states expanded).
-    pub nodes: u64,
-    pub memo_hits: u64,
-    pub memo_size: usize,
-    pub graph_bytes: usize,
-    /// Engines tried, in order, with a word on how each ended.
-    pub attempts: Vec<(Engine, String)>,
-    /// Wall time per phase.
-    pub phases: Vec<(String, Duration)>,
-}
-
-impl Stats {
-    pub fn phase(&mut self, name: &str, since: Instant) {
-        self.phases.push((name.to_string(), since.elapsed()));
-    }
-
-    pub fn total_time(&self) -> Duration {
-        self.phases.iter().map(|p| p.1).sum()
-    }
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub enum Outcome {
-    Solved {
-        plan: Plan,
-        engine: Engine,
-        /// The step count is proven minimal.
-        optimal: bool,
-        stats: Stats,
-    },
-    Unsolvable {
-        why: Why,
-        stats: Stats,
-    },
-    LimitReached {
-        limit: Limit,
-        stats: Stats,
-    },
-}
-
-impl Outcome {
-    pub fn stats(&self) -> &Stats {
-        match self {
-            Outcome::Solved { stats, .. }
-            | Outcome::Unsolvable { stats, .. }
-            | Outcome::LimitReached { stats, .. } => stats,
-        }
-    }
-
-    pub fn plan(&self) -> Option<&Plan> {
-        match self {
-            Outcome::Solved { plan, .. } => Some(plan),
-            Outcome::Unsolvable { .. } | Outcome::LimitReached { .. } => None,
-        }
-    }
-}
+use std::time::Instant;
 
 /// An engine: runs on a task within a budget, adding to the stats.
-pub type EngineFn = fn(&Task, &Options, &Budget, &mut Stats) -> Outcome;
+type EngineFn = fn(&Task, &Options, &Budget, &mut Stats) -> Outcome;
 
 /// The engines by name, for the CLI's `--engine` and the REPL.
-pub const ENGINES: &[(&str, Engine, EngineFn)] = &[
-    ("auto", Engine::Auto, run_auto),
-    ("graphplan", Engine::Graphplan, graphplan::run),
-    ("ff", Engine::Ff, ff::run),
-    ("bfs", Engine::Bfs, bfs::run),
+pub const ENGINES: &[(&str, Engine)] = &[
+    ("auto", Engine::Auto),
+    ("graphplan", Engine::Graphplan),
+    ("ff", Engine::Ff),
+    ("bfs", Engine::Bfs),
 ];
+
+fn engine_fn(engine: Engine) -> EngineFn {
+    match engine {
+        Engine::Auto => run_auto,
+        Engine::Graphplan => graphplan::run,
+        Engine::Ff => ff::run,
+        Engine::Bfs => bfs::run,
+    }
+}
+
+/// Search nodes `auto` spends improving or proving FF's plan: a budget of work, so the
+/// answer is the same on every machine.
+pub const AUTO_WORK_NODES: u64 = 200_000;
 
 /// Plans `task` with the engine and limits in `opts`.
 pub fn solve(task: &Task, opts: &Options) -> Outcome {
-    let budget = Budget::new(opts.timeout, opts.cancel.clone(), opts.max_memory_mb);
+    let mut budget = Budget::new(opts);
+    budget.base_bytes = task.bytes();
     let mut stats = Stats {
         facts: task.facts.len(),
         ops: task.ops.len(),
@@ -164,36 +48,47 @@ pub fn solve(task: &Task, opts: &Options) -> Outcome {
     let t0 = Instant::now();
     if let Some(outcome) = trivial(task, &mut stats) {
         stats.phase("check", t0);
-        return outcome;
+        return gate(task, opts, outcome);
     }
+    stats.bounds.raise(1, BoundSource::Trivial);
     stats.phase("check", t0);
-    let engine = ENGINES
-        .iter()
-        .find(|e| e.1 == opts.engine)
-        .map_or(run_auto as EngineFn, |e| e.2);
-    let outcome = engine(task, opts, &budget, &mut stats);
-    // The gate: nothing leaves unvalidated.
+    let outcome = match budget.check() {
+        Ok(()) => engine_fn(opts.engine)(task, opts, &budget, &mut stats),
+        Err(l) => limit(l, &mut stats),
+    };
+    let mut outcome = gate(task, opts, outcome);
+    let (Outcome::Solved { stats, .. }
+    | Outcome::Unsolvable { stats, .. }
+    | Outcome::LimitReached { stats, .. }) = &mut outcome;
+    stats.peak_bytes = stats.peak_bytes.max(budget.peak_bytes());
+    outcome
+}
+
+/// The gate: nothing leaves unvalidated, and "optimal" means the bounds meet.
+fn gate(task: &Task, opts: &Options, outcome: Outcome) -> Outcome {
     match outcome {
         Outcome::Solved {
             plan,
             engine,
-            optimal,
-            stats,
+            mut stats,
+            ..
         } => match validate(task, &plan) {
             Ok(()) => match opts.max_steps {
                 Some(max) if plan.steps.len() > max => Outcome::LimitReached {
                     limit: Limit::Steps { max },
                     stats,
                 },
-                _ => Outcome::Solved {
-                    plan,
-                    engine,
-                    optimal,
-                    stats,
-                },
+                _ => {
+                    stats.bounds.upper = Some(plan.steps.len());
+                    Outcome::Solved {
+                        plan,
+                        engine,
+                        optimal: stats.bounds.met(),
+                        stats,
+                    }
+                }
             },
             Err(fault) => {
-                let mut stats = stats;
                 stats.attempts.push((
                     engine,
                     format!("internal error: plan failed validation: {fault}"),
@@ -212,12 +107,7 @@ pub fn solve(task: &Task, opts: &Options) -> Outcome {
 fn trivial(task: &Task, stats: &mut Stats) -> Option<Outcome> {
     let init: std::collections::HashSet<FactId> = task.init.iter().copied().collect();
     if task.goal.iter().all(|g| init.contains(g)) {
-        return Some(Outcome::Solved {
-            plan: Plan::default(),
-            engine: Engine::Auto,
-            optimal: true,
-            stats: std::mem::take(stats),
-        });
+        return Some(solved(Plan::default(), Engine::Auto, stats));
     }
     let reach = crate::graph::relaxed_reachable(task);
     let unreachable: Vec<FactId> = task
@@ -227,61 +117,123 @@ fn trivial(task: &Task, stats: &mut Stats) -> Option<Outcome> {
         .filter(|g| !reach.contains(g.idx()))
         .collect();
     if !unreachable.is_empty() {
-        return Some(Outcome::Unsolvable {
-            why: Why::Unreachable { goals: unreachable },
-            stats: std::mem::take(stats),
-        });
+        return Some(unsolvable(Why::Unreachable { goals: unreachable }, stats));
     }
     None
 }
 
-/// Graphplan within a budget, then FF with what is left. With `optimal`, Graphplan alone.
+/// Cheap first: FF's plan, the resource-landmark lower bound, and when they do not meet,
+/// Graphplan's levels between them within `AUTO_WORK_NODES` (its plan is then optimal, or its
+/// failures prove FF's plan optimal or raise the bound). With `optimal`, Graphplan's levels
+/// must finish: its answer stands, FF's plan only as the ceiling.
 fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
-    if opts.optimal {
-        return graphplan::run(task, opts, budget, stats);
-    }
-    let slice = budget.remaining().map_or(Duration::from_secs(2), |r| {
-        (r / 3).min(Duration::from_secs(2))
-    });
-    let gp_budget = Budget {
-        max_bytes: Some(budget.max_bytes.unwrap_or(usize::MAX).min(512 << 20)),
-        ..budget.slice(slice)
+    let t0 = Instant::now();
+    let mut bound = ResourceBound::new(task);
+    stats
+        .bounds
+        .raise(bound.bound(&task.goal), BoundSource::ResourceLandmarks);
+    stats.phase("landmarks", t0);
+    // Under --optimal FF only offers a ceiling, so it gets a budget of work.
+    let ff_budget = if opts.optimal {
+        budget.with_work(AUTO_WORK_NODES)
+    } else {
+        budget.clone()
     };
-    let gp = graphplan::run(task, opts, &gp_budget, stats);
-    match gp {
-        Outcome::LimitReached {
-            limit: Limit::Time | Limit::Memory { .. },
-            ..
-        } if budget.check().is_ok() => {
-            let mut stats = gp.stats().clone();
-            ff::run(task, opts, budget, &mut stats)
+    let ff_out = ff::run(task, opts, &ff_budget, stats);
+    let (plan, ff_stats) = match ff_out {
+        Outcome::Solved { plan, stats, .. } => (plan, stats),
+        Outcome::Unsolvable { .. } => {
+            // FF's exhaustion names every goal; Graphplan's proof names the ones that
+            // conflict, when it finds one within the budget of work.
+            let mut st = ff_out.stats().clone();
+            return match graphplan::run(task, opts, &budget.with_work(AUTO_WORK_NODES), &mut st) {
+                gp @ Outcome::Unsolvable { .. } => gp,
+                Outcome::Solved { .. } | Outcome::LimitReached { .. } => ff_out,
+            };
         }
-        other @ (Outcome::Solved { .. }
-        | Outcome::Unsolvable { .. }
-        | Outcome::LimitReached { .. }) => other,
+        Outcome::LimitReached {
+            limit: limit @ (Limit::Time { .. } | Limit::Cancelled),
+            ..
+        } => {
+            let mut st = ff_out.stats().clone();
+            return crate::vocab::limit(limit, &mut st);
+        }
+        Outcome::LimitReached { stats: st, .. } => {
+            // FF ran out of memory or work: only the step-optimal search is left.
+            *stats = st;
+            return graphplan::run(task, opts, budget, stats);
+        }
+    };
+    *stats = ff_stats;
+    let steps = plan.steps.len();
+    if stats.bounds.lower >= steps {
+        stats.attempts.push((
+            Engine::Auto,
+            format!("FF's {steps} steps meet the lower bound: optimal"),
+        ));
+        return solved(plan, Engine::Ff, stats);
+    }
+    // Between the bounds: step-optimal search below FF's plan.
+    let work = if opts.optimal {
+        budget.clone()
+    } else {
+        budget.with_work(AUTO_WORK_NODES)
+    };
+    let mut bound = Some(bound);
+    let answer = graphplan::levels(
+        task,
+        opts.max_steps,
+        Some(steps),
+        bound.take(),
+        &work,
+        stats,
+    );
+    match answer {
+        Ok(graphplan::Answer::Plan(better)) => {
+            stats.attempts.push((
+                Engine::Graphplan,
+                format!(
+                    "plan in {} steps below FF's {steps}, optimal",
+                    better.steps.len()
+                ),
+            ));
+            solved(better, Engine::Graphplan, stats)
+        }
+        Ok(graphplan::Answer::NoneBelow(t)) => {
+            stats.bounds.raise(t, BoundSource::SearchProof);
+            stats.attempts.push((
+                Engine::Graphplan,
+                format!("no plan below {t} steps: FF's plan is optimal"),
+            ));
+            solved(plan, Engine::Ff, stats)
+        }
+        Ok(graphplan::Answer::NoPlan(_)) => {
+            // FF's plan validated, so this cannot be; keep the plan and say so.
+            stats.attempts.push((
+                Engine::Graphplan,
+                "internal error: claimed no plan beside a valid one".into(),
+            ));
+            solved(plan, Engine::Ff, stats)
+        }
+        Err(l) if opts.optimal => limit(l, stats),
+        Err(Limit::Cancelled) => limit(Limit::Cancelled, stats),
+        Err(l) => {
+            stats.attempts.push((
+                Engine::Auto,
+                format!("kept FF's plan: step-optimal search ended on {}", short(&l)),
+            ));
+            solved(plan, Engine::Ff, stats)
+        }
     }
 }
 
-/// Shared by engines: a validated plan wrapped as an outcome.
-pub(crate) fn solved(plan: Plan, engine: Engine, optimal: bool, stats: &mut Stats) -> Outcome {
-    Outcome::Solved {
-        plan,
-        engine,
-        optimal,
-        stats: std::mem::take(stats),
-    }
-}
-
-pub(crate) fn limit(limit: Limit, stats: &mut Stats) -> Outcome {
-    Outcome::LimitReached {
-        limit,
-        stats: std::mem::take(stats),
-    }
-}
-
-pub(crate) fn unsolvable(why: Why, stats: &mut Stats) -> Outcome {
-    Outcome::Unsolvable {
-        why,
-        stats: std::mem::take(stats),
+fn short(l: &Limit) -> &'static str {
+    match l {
+        Limit::Time { .. } => "the time limit",
+        Limit::Steps { .. } => "the step limit",
+        Limit::Memory { .. } => "the memory budget",
+        Limit::Cancelled => "cancellation",
+        Limit::Work { .. } => "its work budget",
+        Limit::EngineFault => "an internal error",
     }
 }

@@ -1,6 +1,7 @@
 //! The grounded STRIPS task: interned facts and operators, the initial state and the goal.
 //! Built by `ground` from a `lang::model::Program`; the search code sees only this.
 
+use crate::bits::BitSet;
 use lang::model::{ActionId, ObjectId, PredId};
 
 /// Index into `Task::facts`.
@@ -107,5 +108,47 @@ impl Plan {
 
     pub fn n_actions(&self) -> usize {
         self.steps.iter().map(Vec::len).sum()
+    }
+}
+
+/// Applies a set of operators at once: all deletes, then all adds.
+pub(crate) fn apply(task: &Task, s: &BitSet, ops: &[OpId]) -> BitSet {
+    let mut n = s.clone();
+    for &o in ops {
+        for d in &task.op(o).del {
+            n.remove(d.idx());
+        }
+    }
+    for &o in ops {
+        for a in &task.op(o).add {
+            n.insert(a.idx());
+        }
+    }
+    n
+}
+
+impl Task {
+    /// Estimated heap and inline bytes of the task, for the memory budget.
+    pub fn bytes(&self) -> usize {
+        // A vector's allocation: its elements and the allocator's header.
+        let v = |n: usize, elem: usize| if n == 0 { 0 } else { n * elem + 16 };
+        let ops: usize = self
+            .ops
+            .iter()
+            .map(|o| {
+                std::mem::size_of::<Operator>()
+                    + v(o.args.len(), 4)
+                    + v(o.pre.len(), 4)
+                    + v(o.add.len(), 4)
+                    + v(o.del.len(), 4)
+                    + v(o.resources.len(), 4)
+            })
+            .sum();
+        let facts: usize = self
+            .facts
+            .iter()
+            .map(|f| std::mem::size_of::<Fact>() + v(f.args.len(), 4))
+            .sum();
+        ops + facts + (self.init.len() + self.goal.len()) * 4
     }
 }

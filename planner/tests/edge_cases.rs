@@ -76,7 +76,7 @@ fn a_shared_resource_serialises_independent_actions() {
     let out = planner::solve(&shared, &graphplan());
     assert_eq!(steps(&out), Some(2));
     assert_eq!(
-        out.stats().lower_bound,
+        out.stats().bounds.lower,
         2,
         "the resource landmark bound sees both"
     );
@@ -151,8 +151,8 @@ fn three_goals_pairwise_fine_but_never_together_need_the_memo() {
     }
     // The brute force agrees, and so does FF's exhaustive fallback.
     assert!(matches!(
-        planner::bfs::sequential(&t, 1000),
-        planner::bfs::Reference::NoPlan { .. }
+        planner::reference::sequential(&t, 1000),
+        planner::reference::Reference::NoPlan { .. }
     ));
     let ff = planner::solve(
         &t,
@@ -256,7 +256,7 @@ fn a_tiny_timeout_is_a_time_limit_on_a_big_problem() {
         matches!(
             out,
             Outcome::LimitReached {
-                limit: Limit::Time,
+                limit: Limit::Time { .. },
                 ..
             }
         ),
@@ -343,7 +343,7 @@ fn frames_need_eight_steps_each_and_graphplan_proves_it() {
             &support::compile(&frames(k)),
             &Options {
                 optimal: true,
-                ..Options::default()
+                ..graphplan()
             },
         );
         assert!(

@@ -27,7 +27,7 @@ fn frame_is_eight_steps_proven_optimal() {
         },
     );
     assert!(
-        text.starts_with("solved by graphplan in 8 steps, 8 actions, optimal"),
+        text.starts_with("solved by ") && text.contains(" in 8 steps, 8 actions, optimal\n"),
         "{text}"
     );
     assert!(matches!(outcome, Outcome::Solved { optimal: true, .. }));
@@ -37,7 +37,7 @@ fn frame_is_eight_steps_proven_optimal() {
 fn two_arms_work_in_parallel() {
     let (text, _, _) = solve("two_arms", &Options::default());
     assert!(
-        text.starts_with("solved by graphplan in 8 steps, 16 actions, optimal"),
+        text.starts_with("solved by ") && text.contains(" in 8 steps, 16 actions, optimal\n"),
         "{text}"
     );
 }
@@ -60,7 +60,7 @@ fn kitting_needs_negative_preconditions() {
         },
     );
     assert!(
-        text.starts_with("solved by graphplan in 6 steps, 6 actions, optimal"),
+        text.starts_with("solved by ") && text.contains(" in 6 steps, 6 actions, optimal\n"),
         "{text}"
     );
 }

@@ -6,7 +6,7 @@
 
 mod support;
 
-use planner::bfs::{self, Reference};
+use planner::reference::{self as bfs, Reference};
 use planner::{Engine, Options, Outcome, Task};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
@@ -98,14 +98,38 @@ proptest! {
     #[test]
     fn ff_agrees_on_solvability_and_validates(task in task()) {
         let seq = bfs::sequential(&task, 100_000);
+        let par = bfs::parallel(&task, 100_000);
         let out = planner::solve(&task, &opts(Engine::Ff));
         match (&seq, &out) {
-            (Reference::Plan(_), Outcome::Solved { plan, optimal, .. }) => {
+            (Reference::Plan(_), Outcome::Solved { plan, optimal, stats, .. }) => {
                 prop_assert!(planner::validate(&task, plan).is_ok());
-                prop_assert!(!*optimal || plan.steps.is_empty());
+                // "Optimal" exactly when the bounds meet, and then it is.
+                prop_assert_eq!(*optimal, stats.bounds.met());
+                if let (true, Reference::Plan(p)) = (*optimal, &par) {
+                    prop_assert_eq!(plan.steps.len(), p.steps.len());
+                }
             }
             (Reference::NoPlan { .. }, Outcome::Unsolvable { .. }) => {}
             _ => prop_assert!(false, "disagree: bfs {:?} / ff {:?}", seq, out),
+        }
+    }
+
+    #[test]
+    fn auto_bounds_are_sound_and_optimal_means_they_meet(task in task()) {
+        let par = bfs::parallel(&task, 100_000);
+        let out = planner::solve(&task, &opts(Engine::Auto));
+        match (&par, &out) {
+            (Reference::Plan(p), Outcome::Solved { plan, optimal, stats, .. }) => {
+                let best = p.steps.len();
+                prop_assert!(stats.bounds.lower <= best, "lower bound {:?} above {}", stats.bounds, best);
+                prop_assert_eq!(stats.bounds.upper, Some(plan.steps.len()));
+                prop_assert_eq!(*optimal, stats.bounds.met());
+                if *optimal {
+                    prop_assert_eq!(plan.steps.len(), best);
+                }
+            }
+            (Reference::NoPlan { .. }, Outcome::Unsolvable { .. }) => {}
+            _ => prop_assert!(false, "disagree: bfs {:?} / auto {:?}", par, out),
         }
     }
 

@@ -1,6 +1,7 @@
-//! `asmplan plan`: load a problem, ground it, solve it, print the steps and statistics (or
-//! JSON), and optionally write the plan in IPC format. A spinner shows on a terminal when
-//! planning takes over a second.
+//! `asmplan plan`: load a problem, ground it, solve it, print the steps, the bounds and the
+//! statistics (or JSON), and optionally write the plan in IPC format. A spinner shows on a
+//! terminal when planning takes over a second. Also the planner options every command shares:
+//! the memory budget read from the machine, and the Ctrl-C handler that stops the planner.
 
 use crate::cli::{Engine as CliEngine, PlanArgs, PlanOpts};
 use crate::exit;
@@ -37,16 +38,9 @@ pub fn run(args: &PlanArgs, color: bool) -> u8 {
         Err(code) => return code,
     };
     let t0 = Instant::now();
-    let task = match planner::ground(&program) {
+    let task = match planner::ground_with(&program, &opts) {
         Ok(t) => t,
-        Err(e @ planner::GroundError::TooLarge { .. }) => {
-            eprintln!("error: {e}");
-            return exit::LIMIT;
-        }
-        Err(e @ planner::GroundError::BadModel(_)) => {
-            eprintln!("error: {e}");
-            return exit::INPUT;
-        }
+        Err(e) => return ground_failed(&e, &args.opts),
     };
     let ground_time = t0.elapsed();
     let outcome = with_spinner(|| planner::solve(&task, &opts));
@@ -63,9 +57,12 @@ pub fn run(args: &PlanArgs, color: bool) -> u8 {
         return exit::USAGE;
     }
     let text = if args.json {
-        format!("{}\n", to_json(&db, &program, &task, &outcome, &stats))
+        format!(
+            "{}\n",
+            to_json(&db, &program, &task, &outcome, &stats, &args.opts)
+        )
     } else {
-        report_text(&db, &program, &task, &outcome, &stats, color)
+        report_text(&db, &program, &task, &outcome, &stats, &args.opts, color)
     };
     // A closed pipe (`| head`) is not an error worth a panic.
     let _ = std::io::stdout().lock().write_all(text.as_bytes());
@@ -76,6 +73,60 @@ pub fn run(args: &PlanArgs, color: bool) -> u8 {
     }
 }
 
+/// A grounding failure printed, as an exit code (a limit is 4, a model error 1).
+pub(crate) fn ground_failed(e: &planner::GroundError, o: &PlanOpts) -> u8 {
+    match e {
+        planner::GroundError::TooLarge { .. } => {
+            eprintln!("error: {e}");
+            exit::LIMIT
+        }
+        planner::GroundError::Limit { limit, .. } => {
+            eprintln!("error: {e}{}", raise_hint(limit, o));
+            exit::LIMIT
+        }
+        planner::GroundError::BadModel(_) => {
+            eprintln!("error: {e}");
+            exit::INPUT
+        }
+    }
+}
+
+/// The memory budget when `--max-memory` is not given: half the machine's memory
+/// (`MemTotal` in /proc/meminfo), else the planner's fallback. Documented in docs/cli.md.
+pub fn default_memory_mb() -> usize {
+    let total_kb = std::fs::read_to_string("/proc/meminfo").ok().and_then(|m| {
+        m.lines()
+            .find(|l| l.starts_with("MemTotal:"))
+            .and_then(|l| l.split_whitespace().nth(1))
+            .and_then(|v| v.parse::<usize>().ok())
+    });
+    match total_kb {
+        Some(kb) if kb >= 2048 => kb / 1024 / 2,
+        _ => planner::DEFAULT_MAX_MEMORY_MB,
+    }
+}
+
+/// The flag raised by Ctrl-C. The handler is installed once, here in the root: the first
+/// Ctrl-C asks the planner to stop (it does within 0.2 s and the command prints what it had,
+/// exiting 4); if the process is still running a second later (it was past planning, e.g.
+/// simulating), it exits 4 itself.
+pub fn cancel_flag() -> Arc<AtomicBool> {
+    static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let raised = flag.clone();
+        // Another handler (the REPL's) may own Ctrl-C already; then it does the cancelling.
+        let _ = ctrlc::set_handler(move || {
+            raised.store(true, Ordering::SeqCst);
+            std::thread::sleep(Duration::from_secs(1));
+            eprintln!("error: cancelled");
+            std::process::exit(i32::from(exit::LIMIT));
+        });
+        flag
+    })
+    .clone()
+}
+
 /// The planner's options from the command line; `Err` for values clap cannot reject.
 pub fn options(o: &PlanOpts) -> Result<Options, String> {
     let timeout = match o.timeout {
@@ -84,9 +135,18 @@ pub fn options(o: &PlanOpts) -> Result<Options, String> {
                 "--timeout must be a positive number of seconds, not {s}"
             ));
         }
+        Some(s) if s > planner::MAX_TIMEOUT_SECS => {
+            return Err(format!(
+                "--timeout {s} is too large: at most {:e} seconds (about 31 years); leave it out for no limit",
+                planner::MAX_TIMEOUT_SECS
+            ));
+        }
         Some(s) => Some(Duration::from_secs_f64(s)),
         None => None,
     };
+    if o.max_memory == Some(0) {
+        return Err("--max-memory must be at least 1 MiB".into());
+    }
     let engine = match o.engine {
         CliEngine::Auto => Engine::Auto,
         CliEngine::Graphplan => Engine::Graphplan,
@@ -104,8 +164,9 @@ pub fn options(o: &PlanOpts) -> Result<Options, String> {
         optimal: o.optimal,
         timeout,
         max_steps: o.max_steps,
-        max_memory_mb: o.max_memory,
-        cancel: None,
+        max_memory_mb: Some(o.max_memory.unwrap_or_else(default_memory_mb)),
+        cancel: Some(cancel_flag()),
+        clock: planner::Clock::start(),
     })
 }
 
@@ -172,6 +233,7 @@ fn report_text(
     task: &Task,
     outcome: &Outcome,
     stats: &planner::Stats,
+    o: &PlanOpts,
     color: bool,
 ) -> String {
     let mut out = String::new();
@@ -193,6 +255,7 @@ fn report_text(
                 plan.n_actions(),
                 engine.name()
             ));
+            out.push_str(&bounds_line(&stats.bounds));
             out.push_str(&planner::render_plan(program, task, plan));
         }
         Outcome::Unsolvable { why, .. } => {
@@ -204,7 +267,7 @@ fn report_text(
             ));
         }
         Outcome::LimitReached { limit, .. } => {
-            eprintln!("error: {}", limit_text(limit));
+            eprintln!("error: {}", limit_report(limit, stats, o));
         }
     }
     out.push('\n');
@@ -212,17 +275,49 @@ fn report_text(
     out
 }
 
+/// `bounds: 8 <= steps <= 8 (lower bound from resource landmarks)`, the line under the plan.
+fn bounds_line(b: &planner::Bounds) -> String {
+    let upper = b.upper.map_or("?".to_string(), |u| u.to_string());
+    format!(
+        "bounds: {} <= steps <= {upper} (lower bound from {}{})\n",
+        b.lower,
+        b.source.name(),
+        if b.met() { "; they meet" } else { "" }
+    )
+}
+
+/// A limit in one line, without the statistics (the REPL's short form).
 pub(crate) fn limit_text(limit: &planner::Limit) -> String {
+    let stats = planner::Stats::default();
+    let what = planner::limit_progress(limit, &stats);
     match limit {
-        planner::Limit::Time => "time limit reached before an answer (raise --timeout)".into(),
-        planner::Limit::Steps { max } => format!("no plan within {max} steps (raise --max-steps)"),
-        planner::Limit::Memory { mb } => {
-            format!("memory limit of {mb} MiB reached before an answer (raise --max-memory)")
+        planner::Limit::Time { .. } => format!("{what} before an answer (raise --timeout)"),
+        planner::Limit::Steps { .. } => format!("{what} (raise --max-steps)"),
+        planner::Limit::Memory { .. } => format!("{what} (raise --max-memory)"),
+        planner::Limit::Cancelled | planner::Limit::Work { .. } | planner::Limit::EngineFault => {
+            what
         }
-        planner::Limit::Cancelled => "cancelled".into(),
-        planner::Limit::EngineFault => {
-            "internal error: the engine's plan failed validation and was withheld".into()
+    }
+}
+
+/// A limit with how far the search got and how to raise it.
+pub(crate) fn limit_report(limit: &planner::Limit, stats: &planner::Stats, o: &PlanOpts) -> String {
+    format!(
+        "{}{}",
+        planner::limit_progress(limit, stats),
+        raise_hint(limit, o)
+    )
+}
+
+fn raise_hint(limit: &planner::Limit, o: &PlanOpts) -> &'static str {
+    match limit {
+        planner::Limit::Time { .. } => " (raise --timeout)",
+        planner::Limit::Steps { .. } => " (raise --max-steps)",
+        planner::Limit::Memory { .. } if o.max_memory.is_some() => " (raise --max-memory)",
+        planner::Limit::Memory { .. } => {
+            " (the default budget is half the machine's memory; --max-memory sets another)"
         }
+        planner::Limit::Cancelled | planner::Limit::Work { .. } | planner::Limit::EngineFault => "",
     }
 }
 
@@ -232,6 +327,7 @@ fn to_json(
     task: &Task,
     outcome: &Outcome,
     stats: &planner::Stats,
+    o: &PlanOpts,
 ) -> Value {
     let stats_json = json!({
         "facts": stats.facts,
@@ -239,7 +335,8 @@ fn to_json(
         "levels": stats.levels,
         "level_off": stats.level_off,
         "mutex_pairs": stats.mutex_pairs,
-        "lower_bound": stats.lower_bound,
+        "lower_bound": stats.bounds.lower,
+        "peak_bytes": stats.peak_bytes,
         "nodes": stats.nodes,
         "memo_hits": stats.memo_hits,
         "memo_size": stats.memo_size,
@@ -247,6 +344,8 @@ fn to_json(
         "attempts": stats.attempts.iter().map(|(e, n)| json!({"engine": e.name(), "note": n})).collect::<Vec<_>>(),
         "phases_ms": stats.phases.iter().map(|(n, d)| json!({"phase": n, "ms": d.as_secs_f64() * 1000.0})).collect::<Vec<_>>(),
     });
+    let b = &stats.bounds;
+    let bounds = json!({"lower": b.lower, "lower_source": b.source.name(), "upper": b.upper, "met": b.met()});
     match outcome {
         Outcome::Solved {
             plan,
@@ -271,7 +370,7 @@ fn to_json(
                     )
                 })
                 .collect();
-            json!({"outcome": "solved", "engine": engine.name(), "optimal": optimal,
+            json!({"outcome": "solved", "engine": engine.name(), "optimal": optimal, "bounds": bounds,
                    "n_steps": plan.steps.len(), "n_actions": plan.n_actions(), "steps": steps, "stats": stats_json})
         }
         Outcome::Unsolvable { why, .. } => {
@@ -280,7 +379,19 @@ fn to_json(
                    "diagnostics": lang::render_json(db, &[d]), "stats": stats_json})
         }
         Outcome::LimitReached { limit, .. } => {
-            json!({"outcome": "limit", "limit": limit_text(limit), "stats": stats_json})
+            json!({"outcome": "limit", "limit": limit_report(limit, stats, o), "limit_kind": limit_kind(limit),
+                   "bounds": bounds, "stats": stats_json})
         }
+    }
+}
+
+fn limit_kind(limit: &planner::Limit) -> &'static str {
+    match limit {
+        planner::Limit::Time { .. } => "time",
+        planner::Limit::Steps { .. } => "steps",
+        planner::Limit::Memory { .. } => "memory",
+        planner::Limit::Cancelled => "cancelled",
+        planner::Limit::Work { .. } => "work",
+        planner::Limit::EngineFault => "engine_fault",
     }
 }

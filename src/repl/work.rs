@@ -27,10 +27,15 @@ impl Session {
                 "--timeout" => match words
                     .next()
                     .and_then(|t| t.parse::<f64>().ok())
-                    .filter(|t| *t > 0.0)
+                    .filter(|t| *t > 0.0 && *t <= planner::MAX_TIMEOUT_SECS)
                 {
                     Some(t) => opts.timeout = Some(std::time::Duration::from_secs_f64(t)),
-                    None => return Reply::say("error: --timeout takes a number of seconds"),
+                    None => {
+                        return Reply::say(format!(
+                            "error: --timeout takes a number of seconds, above 0 and at most {:e}",
+                            planner::MAX_TIMEOUT_SECS
+                        ));
+                    }
                 },
                 other => {
                     return Reply::say(format!(

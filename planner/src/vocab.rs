@@ -1,0 +1,317 @@
+//! The planner's shared vocabulary: which engine, the options and limits a solve runs under,
+//! its outcome with bounds and statistics, and the reasons for "no plan". Every engine and
+//! `solve` import this; it imports no engine and knows no search.
+
+use crate::task::{FactId, Plan};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::time::{Duration, Instant};
+
+/// Which search answers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Engine {
+    /// FF with packing, the lower bound, then step-optimal search within a work budget.
+    #[default]
+    Auto,
+    Graphplan,
+    Ff,
+    /// Breadth-first search over states: the reference, for tiny problems.
+    Bfs,
+}
+
+impl Engine {
+    pub fn name(self) -> &'static str {
+        match self {
+            Engine::Auto => "auto",
+            Engine::Graphplan => "graphplan",
+            Engine::Ff => "ff",
+            Engine::Bfs => "bfs",
+        }
+    }
+}
+
+/// The memory budget when the caller gives none. The command line passes one derived from
+/// the machine's memory (docs/cli.md); this fallback keeps library callers safe too.
+pub const DEFAULT_MAX_MEMORY_MB: usize = 4096;
+
+/// Upper bound on `--timeout` seconds: any deadline up to this is representable.
+pub const MAX_TIMEOUT_SECS: f64 = 1.0e9;
+
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    pub engine: Engine,
+    /// The plan must have the fewest parallel steps, proven.
+    pub optimal: bool,
+    /// Wall time from `clock`'s origin (grounding included when grounding runs under these
+    /// options).
+    pub timeout: Option<Duration>,
+    pub max_steps: Option<usize>,
+    /// Memory budget for the structures that grow with the task; `None`:
+    /// [`DEFAULT_MAX_MEMORY_MB`].
+    pub max_memory_mb: Option<usize>,
+    /// Set to true from another thread (Ctrl-C) to stop the search.
+    pub cancel: Option<Arc<AtomicBool>>,
+    /// The clock limits are measured on. Only limits read it: answers never depend on it.
+    pub clock: Clock,
+}
+
+impl Options {
+    pub fn memory_budget_bytes(&self) -> usize {
+        self.max_memory_mb
+            .unwrap_or(DEFAULT_MAX_MEMORY_MB)
+            .saturating_mul(1 << 20)
+    }
+}
+
+/// Wall time since an origin; `slowed` makes it run `factor` times faster than real time, as
+/// if the machine were that much slower (the determinism tests use it).
+#[derive(Clone, Debug)]
+pub struct Clock {
+    origin: Instant,
+    factor: u32,
+}
+
+impl Default for Clock {
+    fn default() -> Clock {
+        Clock::start()
+    }
+}
+
+impl Clock {
+    /// The real clock, starting now.
+    pub fn start() -> Clock {
+        Clock {
+            origin: Instant::now(),
+            factor: 1,
+        }
+    }
+
+    /// A clock on which every real second counts as `factor` seconds.
+    pub fn slowed(factor: u32) -> Clock {
+        Clock {
+            origin: Instant::now(),
+            factor: factor.max(1),
+        }
+    }
+
+    /// Time since the origin, as this clock counts it.
+    pub fn elapsed(&self) -> Duration {
+        self.origin.elapsed().saturating_mul(self.factor)
+    }
+}
+
+/// The structures whose size is checked against the memory budget before they are allocated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Structure {
+    /// The grounded operator table.
+    Operators,
+    /// The planning graph's fact-mutex matrices.
+    PlanningGraph,
+    /// Graphplan's memo of failing goal sets.
+    Memo,
+    /// States stored by a forward search (FF's best-first search, BFS).
+    SearchStates,
+    /// Clauses of a SAT encoding.
+    SatClauses,
+}
+
+impl Structure {
+    pub fn name(self) -> &'static str {
+        match self {
+            Structure::Operators => "the grounded operator table",
+            Structure::PlanningGraph => "the planning graph",
+            Structure::Memo => "the memo of failing goal sets",
+            Structure::SearchStates => "the search's stored states",
+            Structure::SatClauses => "the SAT encoding",
+        }
+    }
+}
+
+/// Which limit stopped the search.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Limit {
+    /// The `timeout` passed.
+    Time {
+        timeout: Duration,
+    },
+    Steps {
+        max: usize,
+    },
+    /// `what` would have needed `needed` bytes in all; the budget is `budget` bytes.
+    Memory {
+        budget: usize,
+        needed: usize,
+        what: Structure,
+    },
+    Cancelled,
+    /// An engine spent its budget of work (`auto`'s hand-over; not a user limit).
+    Work {
+        nodes: u64,
+    },
+    /// An engine produced a plan that failed validation (a bug); the plan was withheld.
+    EngineFault,
+}
+
+/// Why there is no plan: proofs, with the goals they are about.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Why {
+    /// No sequence of actions can ever make these goal facts true (even ignoring deletes).
+    Unreachable { goals: Vec<FactId> },
+    /// These goal pairs stay mutually exclusive in the planning graph after it levels off.
+    Mutex { pairs: Vec<(FactId, FactId)> },
+    /// The graph levelled off and the memo of failing goal sets stopped growing (Blum & Furst):
+    /// these goals cannot hold together. `goals` is a minimal failing subset when found.
+    Memo { goals: Vec<FactId>, level: usize },
+    /// Every reachable state was explored and none satisfies these goals.
+    Exhausted { goals: Vec<FactId>, states: usize },
+}
+
+/// Where a lower bound on the number of steps comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum BoundSource {
+    /// Nothing better than the trivial bound (one step when the goal does not hold).
+    #[default]
+    Trivial,
+    /// Disjoint action landmarks on one `uses` resource.
+    ResourceLandmarks,
+    /// The first planning-graph level where the goals appear pairwise non-mutex.
+    GraphLevel,
+    /// A search proved that no plan has fewer steps (Graphplan's levels, or SAT).
+    SearchProof,
+}
+
+impl BoundSource {
+    pub fn name(self) -> &'static str {
+        match self {
+            BoundSource::Trivial => "trivial",
+            BoundSource::ResourceLandmarks => "resource landmarks",
+            BoundSource::GraphLevel => "planning-graph level",
+            BoundSource::SearchProof => "proof by search",
+        }
+    }
+}
+
+/// What is known about the fewest parallel steps a plan needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Bounds {
+    /// No plan has fewer steps than this.
+    pub lower: usize,
+    pub source: BoundSource,
+    /// A plan with this many steps exists (the one returned), when one was found.
+    pub upper: Option<usize>,
+}
+
+impl Bounds {
+    /// Raises the lower bound when `lower` is better.
+    pub fn raise(&mut self, lower: usize, source: BoundSource) {
+        if lower > self.lower {
+            self.lower = lower;
+            self.source = source;
+        }
+    }
+
+    /// Lower and upper bound meet.
+    pub fn met(&self) -> bool {
+        self.upper == Some(self.lower)
+    }
+}
+
+/// Figures for the statistics line and the benchmarks.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Stats {
+    pub facts: usize,
+    pub ops: usize,
+    /// Planning-graph fact levels built.
+    pub levels: usize,
+    pub level_off: Option<usize>,
+    /// Fact mutex pairs at the last level built.
+    pub mutex_pairs: usize,
+    /// The best lower bound on the number of steps, and where it came from.
+    pub bounds: Bounds,
+    /// Search nodes (goal sets or states expanded).
+    pub nodes: u64,
+    pub memo_hits: u64,
+    pub memo_size: usize,
+    pub graph_bytes: usize,
+    /// The largest size checked against the memory budget, in bytes.
+    pub peak_bytes: usize,
+    /// Engines tried, in order, with a word on how each ended.
+    pub attempts: Vec<(Engine, String)>,
+    /// Wall time per phase.
+    pub phases: Vec<(String, Duration)>,
+}
+
+impl Stats {
+    pub fn phase(&mut self, name: &str, since: Instant) {
+        self.phases.push((name.to_string(), since.elapsed()));
+    }
+
+    pub fn total_time(&self) -> Duration {
+        self.phases.iter().map(|p| p.1).sum()
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outcome {
+    Solved {
+        plan: Plan,
+        engine: Engine,
+        /// The step count is proven minimal: exactly when `stats.bounds` meet.
+        optimal: bool,
+        stats: Stats,
+    },
+    Unsolvable {
+        why: Why,
+        stats: Stats,
+    },
+    LimitReached {
+        limit: Limit,
+        stats: Stats,
+    },
+}
+
+impl Outcome {
+    pub fn stats(&self) -> &Stats {
+        match self {
+            Outcome::Solved { stats, .. }
+            | Outcome::Unsolvable { stats, .. }
+            | Outcome::LimitReached { stats, .. } => stats,
+        }
+    }
+
+    pub fn plan(&self) -> Option<&Plan> {
+        match self {
+            Outcome::Solved { plan, .. } => Some(plan),
+            Outcome::Unsolvable { .. } | Outcome::LimitReached { .. } => None,
+        }
+    }
+
+    pub fn bounds(&self) -> Bounds {
+        self.stats().bounds
+    }
+}
+
+/// Shared by engines: a plan wrapped as an outcome (`solve` validates it and settles
+/// `optimal` from the bounds).
+pub(crate) fn solved(plan: Plan, engine: Engine, stats: &mut Stats) -> Outcome {
+    Outcome::Solved {
+        plan,
+        engine,
+        optimal: false,
+        stats: std::mem::take(stats),
+    }
+}
+
+pub(crate) fn limit(limit: Limit, stats: &mut Stats) -> Outcome {
+    Outcome::LimitReached {
+        limit,
+        stats: std::mem::take(stats),
+    }
+}
+
+pub(crate) fn unsolvable(why: Why, stats: &mut Stats) -> Outcome {
+    Outcome::Unsolvable {
+        why,
+        stats: std::mem::take(stats),
+    }
+}
