@@ -19,12 +19,10 @@ use crate::suggest;
 use domain::CheckedDomain;
 
 /// Check all units together (`units[0]` is the user's file, the rest are preludes it uses).
-pub(crate) fn check(
-    units: &[Unit],
-    available: &[Prelude],
-    diags: &mut Vec<Diagnostic>,
-) -> Option<model::Program> {
-    let main = units.first()?;
+pub(crate) fn check(units: &[Unit], available: &[Prelude], diags: &mut Vec<Diagnostic>) -> Checked {
+    let Some(main) = units.first() else {
+        return Checked::Nothing;
+    };
     let mut ctx = Ctx {
         diags,
         poisoned: units
@@ -113,7 +111,34 @@ pub(crate) fn check(
             domain::warn_unused_preds(&mut ctx, checked);
         }
     }
-    program
+    // No problem to check (an error already says why): the file's first domain with an empty
+    // problem still lets the caller check its `do` blocks.
+    let fallback = || {
+        let (checked, _) = domains.iter().find(|(_, u)| u.file == main.file)?;
+        let span = checked.model.span;
+        Some(model::Program {
+            domain: checked.model.clone(),
+            problem: model::Problem {
+                name: String::new(),
+                span,
+                objects: Vec::new(),
+                init: Vec::new(),
+                goal: Vec::new(),
+            },
+        })
+    };
+    match program {
+        Some(p) => Checked::Program(p),
+        None => fallback().map_or(Checked::Nothing, Checked::DomainOnly),
+    }
+}
+
+/// What the checker built: the main problem's program, only the file's first domain (when no
+/// problem resolved: never a program to plan), or nothing.
+pub(crate) enum Checked {
+    Program(model::Program),
+    DomainOnly(model::Program),
+    Nothing,
 }
 
 /// Shared state of one check.
@@ -283,8 +308,19 @@ impl Ctx<'_> {
     }
 }
 
-/// `a`, `b` and `c` as "`a`, `b`, `c`".
+/// Names a hint lists before counting the rest: a hint repeated for every one of many errors
+/// must not grow with the size of the file.
+const LISTED: usize = 12;
+
+/// `a`, `b` and `c` as "`a`, `b`, `c`"; past `LISTED` names, "… and N more".
 pub(crate) fn quoted_list(names: &[&str]) -> String {
-    let quoted: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
-    quoted.join(", ")
+    let quoted: Vec<String> = names
+        .iter()
+        .take(LISTED)
+        .map(|n| format!("`{n}`"))
+        .collect();
+    match names.len().checked_sub(LISTED) {
+        Some(rest) if rest > 0 => format!("{} and {rest} more", quoted.join(", ")),
+        _ => quoted.join(", "),
+    }
 }

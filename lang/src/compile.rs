@@ -19,6 +19,10 @@ use crate::suggest;
 pub struct Compiled {
     pub program: Option<model::Program>,
     pub diagnostics: Vec<Diagnostic>,
+    /// When there are errors: the program as far as it checked (items with errors left out,
+    /// the problem empty when it is missing or names no known domain), so that later checks
+    /// (the `do` blocks) can still report their own errors together with these. Never plan it.
+    pub partial: Option<model::Program>,
 }
 
 /// Parse and check `file` (already in `db`); `use` paths resolve against `preludes` (their texts
@@ -71,15 +75,16 @@ pub fn compile(db: &mut SourceDb, file: FileId, preludes: &[Prelude]) -> Compile
         }
         next += 1;
     }
-    let program = check::check(&units, preludes, &mut diagnostics);
-    let program = if has_errors(&diagnostics) {
-        None
-    } else {
-        program
+    let checked = check::check(&units, preludes, &mut diagnostics);
+    let (program, partial) = match checked {
+        check::Checked::Program(p) if !has_errors(&diagnostics) => (Some(p), None),
+        check::Checked::Program(p) | check::Checked::DomainOnly(p) => (None, Some(p)),
+        check::Checked::Nothing => (None, None),
     };
     Compiled {
         program,
         diagnostics,
+        partial,
     }
 }
 

@@ -173,6 +173,54 @@ struct Lexer<'src> {
     misindented: Option<(usize, usize)>,
 }
 
+/// How far `mismatches_ahead` looks: a constant, so hostile input stays linear.
+const LOOKAHEAD: usize = 4096;
+
+/// Whether every bracket token is closed by its own kind, in order.
+fn balanced(tokens: &[(Token<'_>, SimpleSpan)]) -> bool {
+    let mut stack = Vec::new();
+    for (token, _) in tokens {
+        match bracket(*token) {
+            Some((kind, true)) => stack.push(kind),
+            Some((kind, false)) if stack.pop() != Some(kind) => return false,
+            Some((_, false)) => {}
+            None => {}
+        }
+    }
+    stack.is_empty()
+}
+
+/// A bracket token as (its opening byte, whether it opens).
+fn bracket(token: Token<'_>) -> Option<(u8, bool)> {
+    match token {
+        Token::LBrace => Some((b'{', true)),
+        Token::RBrace => Some((b'{', false)),
+        Token::LParen => Some((b'(', true)),
+        Token::RParen => Some((b'(', false)),
+        Token::LBracket => Some((b'[', true)),
+        Token::RBracket => Some((b'[', false)),
+        Token::Ident(_)
+        | Token::Number(_)
+        | Token::Kw(_)
+        | Token::DoBody(_)
+        | Token::Semi
+        | Token::Comma
+        | Token::Colon
+        | Token::PathSep
+        | Token::Bang
+        | Token::NotEq
+        | Token::EqEq => None,
+    }
+}
+
+fn opener_of(close: u8) -> u8 {
+    match close {
+        b')' => b'(',
+        b']' => b'[',
+        _ => b'{',
+    }
+}
+
 fn closer_of(open: u8) -> u8 {
     match open {
         b'(' => b')',
@@ -278,16 +326,7 @@ impl<'src> Lexer<'src> {
                     };
                     self.push(token, start);
                 }
-                b'}' | b')' | b']' => {
-                    self.close(byte, start);
-                    self.pos += 1;
-                    let token = match byte {
-                        b'}' => Token::RBrace,
-                        b')' => Token::RParen,
-                        _ => Token::RBracket,
-                    };
-                    self.push(token, start);
-                }
+                b'}' | b')' | b']' => self.close(byte, start),
                 b';' => self.single(Token::Semi),
                 b',' => self.single(Token::Comma),
                 b':' if self.peek_at(1) == Some(b':') => {
@@ -307,6 +346,9 @@ impl<'src> Lexer<'src> {
                 b'0'..=b'9' | b'.' | b'-' | b'+' if self.number_ahead() => self.number(),
                 _ => self.word_or_unknown(start),
             }
+        }
+        if self.repair_unclosed_brace() {
+            return;
         }
         for &(byte, at) in self.open.clone().iter().rev() {
             let mut diag = Diagnostic::error(
@@ -338,13 +380,78 @@ impl<'src> Lexer<'src> {
         }
     }
 
+    /// One `{` left open at the end, and an inner `{ … }` pair whose `}` is indented unlike its
+    /// `{`: the inner block is the one missing its `}` (every later `}` was taken one level
+    /// too far out). Puts a `}` where the inner block's indentation ends, if that balances
+    /// the whole file, and reports the unclosed `{` where it really is; so the valid lines
+    /// after it parse as written.
+    fn repair_unclosed_brace(&mut self) -> bool {
+        let [(b'{', outer)] = self.open.as_slice() else {
+            return false;
+        };
+        let Some((inner, closer)) = self.misindented else {
+            return false;
+        };
+        if inner <= *outer {
+            return false;
+        }
+        let indent = self.line_indent(inner);
+        let first = self.tokens.partition_point(|(_, s)| s.start <= inner);
+        // The first line after the inner `{` that starts no deeper than it (and is not its
+        // `}`) is where the block ends; at the latest, just before the misplaced `}`.
+        let at = self
+            .tokens
+            .iter()
+            .skip(first)
+            .take_while(|(_, s)| s.start < closer)
+            .find(|(t, s)| {
+                *t != Token::RBrace
+                    && self
+                        .indent_of(s.start)
+                        .is_some_and(|line_indent| line_indent <= indent)
+            })
+            .map_or(closer, |(_, s)| s.start);
+        let index = self.tokens.partition_point(|(_, s)| s.start < at);
+        self.tokens
+            .insert(index, (Token::RBrace, SimpleSpan::from(at..at)));
+        if !balanced(&self.tokens) {
+            self.tokens.remove(index);
+            return false;
+        }
+        let line = self.line_starts.partition_point(|&start| start <= at);
+        self.diagnostics.push(
+            Diagnostic::error("E0105", "unclosed `{`", self.span(inner, inner + 1))
+                .with_label("opened here and never closed")
+                .with_secondary(
+                    self.span(closer, closer + 1),
+                    "this `}`, indented for the block around it, closes that block",
+                )
+                .with_hint(format!(
+                    "add the missing `}}` before line {line}, where this block's indentation ends"
+                )),
+        );
+        self.open.clear();
+        true
+    }
+
     fn single(&mut self, token: Token<'src>) {
         let start = self.pos;
         self.pos += 1;
         self.push(token, start);
     }
 
+    /// A closing bracket at `at`. The token stream is kept balanced, so the parser meets
+    /// well-formed nesting and reports only real mistakes: a closer that matches an outer
+    /// bracket closes the inner ones too (a closer is put in for each), an extra closer
+    /// (the innermost bracket's own closer follows) is dropped, and any other wrong closer is
+    /// read as the innermost bracket's closer. Each is one error, at the closer.
     fn close(&mut self, byte: u8, at: usize) {
+        self.pos += 1;
+        let token = |b: u8| match b {
+            b'}' => Token::RBrace,
+            b')' => Token::RParen,
+            _ => Token::RBracket,
+        };
         match self.open.last().copied() {
             Some((open, open_at)) if closer_of(open) == byte => {
                 self.open.pop();
@@ -356,8 +463,44 @@ impl<'src> Lexer<'src> {
                 {
                     self.misindented = Some((open_at, at));
                 }
+                self.push(token(byte), at);
             }
             Some((open, open_at)) => {
+                let opener = opener_of(byte) as char;
+                let matching = self.open.iter().rposition(|&(o, _)| closer_of(o) == byte);
+                // Three readings of the wrong closer; the one under which the next few KB
+                // nest best wins (ties in this order).
+                let kinds: Vec<u8> = self.open.iter().map(|&(o, _)| o).collect();
+                let drop_score = self.mismatches_ahead(&kinds);
+                let typo_score =
+                    self.mismatches_ahead(kinds.get(..kinds.len() - 1).unwrap_or_default());
+                let close_score = matching
+                    .map(|depth| self.mismatches_ahead(kinds.get(..depth).unwrap_or_default()));
+                let best = drop_score
+                    .min(typo_score)
+                    .min(close_score.unwrap_or(usize::MAX));
+                if close_score != Some(best) && drop_score == best {
+                    self.diagnostics.push(
+                        Diagnostic::error(
+                            "E0106",
+                            format!(
+                                "unexpected closing `{}`: no `{opener}` is open",
+                                byte as char
+                            ),
+                            self.span(at, at + 1),
+                        )
+                        .with_label("no matching opening bracket")
+                        .with_secondary(
+                            self.span(open_at, open_at + 1),
+                            format!(
+                                "the innermost open bracket, closed by a later `{}`",
+                                closer_of(open) as char
+                            ),
+                        )
+                        .with_hint("remove it, or add the opening bracket it belongs to"),
+                    );
+                    return;
+                }
                 self.diagnostics.push(
                     Diagnostic::error(
                         "E0106",
@@ -373,13 +516,26 @@ impl<'src> Lexer<'src> {
                         "this bracket is still open",
                     ),
                 );
-                self.trouble(at);
-                // Resynchronise: close brackets up to a matching one if one is open (the
-                // inner ones were left unclosed), else take it as a typo for the right closer.
-                match self.open.iter().rposition(|&(o, _)| closer_of(o) == byte) {
-                    Some(depth) => self.open.truncate(depth),
-                    None => {
+                match matching {
+                    Some(depth) if close_score == Some(best) => {
+                        // The brackets inside the one this closes were left open.
+                        let inner: Vec<u8> = self
+                            .open
+                            .get(depth + 1..)
+                            .unwrap_or_default()
+                            .iter()
+                            .rev()
+                            .map(|&(o, _)| closer_of(o))
+                            .collect();
+                        for closer in inner {
+                            self.tokens.push((token(closer), SimpleSpan::from(at..at)));
+                        }
+                        self.open.truncate(depth);
+                        self.push(token(byte), at);
+                    }
+                    Some(_) | None => {
                         self.open.pop();
+                        self.push(token(closer_of(open)), at);
                     }
                 }
             }
@@ -393,9 +549,37 @@ impl<'src> Lexer<'src> {
                     .with_label("no matching opening bracket")
                     .with_hint("remove it, or add the opening bracket it belongs to"),
                 );
-                self.trouble(at);
             }
         }
+    }
+
+    /// How many brackets would mismatch in the next `LOOKAHEAD` bytes (and, if the file ends
+    /// there, stay open) with `open` as the open brackets at `pos`. A rough scan: quotes and
+    /// comments are not skipped, which only blurs the score.
+    fn mismatches_ahead(&self, open: &[u8]) -> usize {
+        let mut stack = open.to_vec();
+        let mut bad = 0;
+        let ahead = self.bytes.get(self.pos..).unwrap_or_default();
+        for &b in ahead.iter().take(LOOKAHEAD) {
+            match b {
+                b'{' | b'(' | b'[' => stack.push(b),
+                b'}' | b')' | b']' => {
+                    if stack.last().is_some_and(|&o| closer_of(o) == b) {
+                        stack.pop();
+                    } else {
+                        bad += 1;
+                        if let Some(depth) = stack.iter().rposition(|&o| closer_of(o) == b) {
+                            stack.truncate(depth);
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        if ahead.len() <= LOOKAHEAD {
+            bad += stack.len();
+        }
+        bad
     }
 
     /// Skips whitespace and comments. Returns false at the end of input.

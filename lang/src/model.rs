@@ -202,9 +202,22 @@ impl Domain {
             .map(|i| ActionId(i as u32))
     }
 
-    /// `sub` is `sup` or a (transitive) subtype of it. Safe on cyclic input.
+    /// `sub` is `sup` or a (transitive) subtype of it. Safe on cyclic input. Single-parent
+    /// chains (every `.asm` hierarchy) are walked without allocating; `either` types (PDDL)
+    /// take a marked search.
     pub fn is_subtype(&self, sub: TypeId, sup: TypeId) -> bool {
-        let mut stack = vec![sub];
+        let mut at = sub;
+        for _ in 0..=self.types.len() {
+            if at == sup {
+                return true;
+            }
+            match self.types.get(at.idx()).map(|t| t.parents.as_slice()) {
+                Some([]) | None => return false,
+                Some([parent]) => at = *parent,
+                Some(_) => break,
+            }
+        }
+        let mut stack = vec![at];
         let mut seen = vec![false; self.types.len()];
         while let Some(t) = stack.pop() {
             if t == sup {

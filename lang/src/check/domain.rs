@@ -20,35 +20,61 @@ pub(crate) struct CheckedDomain {
     pub pred_used: Vec<bool>,
     /// The declared type of every action parameter (for "objects no action can take").
     pub param_types: Vec<TypeId>,
-    /// For each type, itself and all its supertypes (cycles already cut).
-    supertypes: Vec<Vec<TypeId>>,
+    /// Each type's entry and exit times in a depth-first walk of the type tree from
+    /// `object` (cycles already cut): `sub` is below `sup` iff its interval nests in `sup`'s.
+    /// Linear to build, constant to ask, however deep the hierarchy.
+    intervals: Vec<(u32, u32)>,
 }
 
 impl CheckedDomain {
     /// `sub` is `sup` or a subtype of it; a table lookup instead of a walk.
     pub(crate) fn fits(&self, sub: TypeId, sup: TypeId) -> bool {
-        match self.supertypes.get(sub.idx()) {
-            Some(chain) => chain.contains(&sup),
-            None => self.model.is_subtype(sub, sup),
+        match (self.intervals.get(sub.idx()), self.intervals.get(sup.idx())) {
+            (Some(&(sub_in, sub_out)), Some(&(sup_in, sup_out)))
+                if sub_in != u32::MAX && sup_in != u32::MAX =>
+            {
+                sup_in <= sub_in && sub_out <= sup_out
+            }
+            _ => self.model.is_subtype(sub, sup),
         }
     }
 
-    fn compute_supertypes(&mut self) {
+    fn compute_intervals(&mut self) {
         let types = &self.model.types;
-        self.supertypes = (0..types.len())
-            .map(|start| {
-                let mut chain = vec![TypeId(start as u32)];
-                let mut at = start;
-                while let Some(parent) = types.get(at).and_then(|t| t.parents.first()) {
-                    if chain.contains(parent) {
-                        break;
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); types.len()];
+        for (i, t) in types.iter().enumerate().skip(1) {
+            let parent = t.parents.first().map_or(0, |p| p.idx());
+            if let Some(c) = children.get_mut(parent) {
+                c.push(i);
+            }
+        }
+        // A type no walk from `object` reaches (impossible once cycles are cut) keeps the
+        // empty interval (MAX, 0) and fits nothing but falls back to the model's walk.
+        let mut intervals = vec![(u32::MAX, 0u32); types.len()];
+        let mut clock = 0u32;
+        let mut stack: Vec<(usize, usize)> = vec![(0, 0)];
+        if let Some(root) = intervals.get_mut(0) {
+            root.0 = 0;
+        }
+        while let Some((node, next_child)) = stack.pop() {
+            match children.get(node).and_then(|c| c.get(next_child)) {
+                Some(&child) => {
+                    stack.push((node, next_child + 1));
+                    clock += 1;
+                    if let Some(slot) = intervals.get_mut(child) {
+                        slot.0 = clock;
                     }
-                    chain.push(*parent);
-                    at = parent.idx();
+                    stack.push((child, 0));
                 }
-                chain
-            })
-            .collect();
+                None => {
+                    clock += 1;
+                    if let Some(slot) = intervals.get_mut(node) {
+                        slot.1 = clock;
+                    }
+                }
+            }
+        }
+        self.intervals = intervals;
     }
 
     pub(crate) fn type_id(&self, name: &str) -> Option<TypeId> {
@@ -189,10 +215,10 @@ pub(crate) fn check_domain(ctx: &mut Ctx<'_>, d: &ast::Domain, warn: bool) -> Ch
         pred_index: HashMap::new(),
         pred_used: Vec::new(),
         param_types: Vec::new(),
-        supertypes: Vec::new(),
+        intervals: Vec::new(),
     };
     declare_types(ctx, &mut checked, d);
-    checked.compute_supertypes();
+    checked.compute_intervals();
     declare_preds(ctx, &mut checked, d);
     for action in &d.actions {
         if let Some(first) = checked.model.action_named(&action.name.name) {
@@ -256,6 +282,9 @@ fn declare_types(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain, d: &ast::Domain
     break_cycles(ctx, checked);
 }
 
+/// Types named in the label of a cycle; longer cycles are counted.
+const CYCLE_NAMES: usize = 8;
+
 /// Finds subtype cycles (each type has one parent), reports each once (E0213) and cuts it.
 fn break_cycles(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain) {
     let n = checked.model.types.len();
@@ -294,10 +323,15 @@ fn break_cycles(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain) {
                     break;
                 }
             }
+            // A long cycle is named by its first types; the count says how long it is.
             let mut chain: Vec<&str> = order
                 .iter()
+                .take(CYCLE_NAMES)
                 .map(|&i| checked.model.types[i].name.as_str())
                 .collect();
+            if order.len() > CYCLE_NAMES {
+                chain.push("…");
+            }
             chain.push(checked.model.types[first].name.as_str());
             let first_ty = &checked.model.types[first];
             let mut diag = Diagnostic::error(
@@ -305,9 +339,12 @@ fn break_cycles(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain) {
                 format!("cyclic subtypes: `{}` is its own supertype", first_ty.name),
                 first_ty.span,
             )
-            .with_label(format!("the cycle {}", chain.join(" : ")))
+            .with_label(match order.len() > CYCLE_NAMES {
+                true => format!("the cycle {} ({} types)", chain.join(" : "), order.len()),
+                false => format!("the cycle {}", chain.join(" : ")),
+            })
             .with_hint("a type's parents must lead to `object`; remove one parent from the cycle");
-            for &other in order.iter().skip(1) {
+            for &other in order.iter().skip(1).take(CYCLE_NAMES) {
                 diag = diag.with_secondary(checked.model.types[other].span, "part of the cycle");
             }
             ctx.error(diag);

@@ -263,9 +263,19 @@ impl Reader {
                 let hint = if self.domain.types.len() <= 1 {
                     "the domain declares no types: declare them in `(:types …)`".to_string()
                 } else {
-                    let names: Vec<&str> =
-                        self.domain.types.iter().map(|t| t.name.as_str()).collect();
-                    format!("declared types: {}", names.join(", "))
+                    // The first few only: this hint may repeat for every use of many types.
+                    let names: Vec<&str> = self
+                        .domain
+                        .types
+                        .iter()
+                        .take(12)
+                        .map(|t| t.name.as_str())
+                        .collect();
+                    let more = self.domain.types.len().saturating_sub(12);
+                    match more {
+                        0 => format!("declared types: {}", names.join(", ")),
+                        _ => format!("declared types: {} and {more} more", names.join(", ")),
+                    }
                 };
                 self.error("E0407", format!("unknown type `{name}`"), span)
                     .hint = Some(hint);
