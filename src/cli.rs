@@ -88,7 +88,16 @@ impl PlanOpts {
             timeout: self.timeout,
             max_steps: self.max_steps,
             max_memory: self.max_memory,
+            default_memory: Some(crate::commands::plan::default_memory_mb()),
             cancel: None,
+        }
+    }
+
+    /// `to_app` with Ctrl-C stopping the planner (the commands; the REPL has its own handler).
+    pub fn to_app_cancellable(&self) -> crate::app::PlanOptions {
+        crate::app::PlanOptions {
+            cancel: Some(crate::commands::plan::cancel_flag()),
+            ..self.to_app()
         }
     }
 }

@@ -29,7 +29,7 @@ pub fn solve(
     let loaded = load(input)?;
     match plan_file {
         Some(p) => solved_from_plan(loaded, p, progress),
-        None => plan_loaded(loaded, &popts, progress)?.into_solved(),
+        None => plan_loaded(loaded, opts, &popts, progress)?.into_solved(),
     }
 }
 

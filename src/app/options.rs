@@ -16,8 +16,10 @@ pub struct PlanOptions {
     /// Seconds.
     pub timeout: Option<f64>,
     pub max_steps: Option<usize>,
-    /// MiB.
+    /// MiB, as the user gave it.
     pub max_memory: Option<usize>,
+    /// MiB when `max_memory` is not given (the CLI reads half the machine's memory).
+    pub default_memory: Option<usize>,
     /// Set from another thread (Ctrl-C, a closed connection) to stop the search.
     pub cancel: Option<Arc<AtomicBool>>,
 }
@@ -50,9 +52,18 @@ impl PlanOptions {
                     "--timeout must be a positive number of seconds, not {s}"
                 )));
             }
+            Some(s) if s > planner::MAX_TIMEOUT_SECS => {
+                return Err(Failure::Usage(format!(
+                    "--timeout {s} is too large: at most {:e} seconds (about 31 years); leave it out for no limit",
+                    planner::MAX_TIMEOUT_SECS
+                )));
+            }
             Some(s) => Some(Duration::from_secs_f64(s)),
             None => None,
         };
+        if self.max_memory == Some(0) {
+            return Err(Failure::Usage("--max-memory must be at least 1 MiB".into()));
+        }
         let engine = match &self.engine {
             Some(name) => engine_named(name)?,
             None => planner::Engine::default(),
@@ -68,8 +79,9 @@ impl PlanOptions {
             optimal: self.optimal,
             timeout,
             max_steps: self.max_steps,
-            max_memory_mb: self.max_memory,
+            max_memory_mb: self.max_memory.or(self.default_memory),
             cancel: self.cancel.clone(),
+            clock: planner::Clock::start(),
         })
     }
 }

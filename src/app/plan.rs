@@ -12,25 +12,61 @@ use planner::{Outcome, Plan, Stats, Task};
 use serde_json::{Value, json};
 use std::time::Instant;
 
-/// The wording of a planner limit, shared by every command and the REPL.
+/// A limit in one line, without the statistics (the REPL's short form).
 pub fn limit_text(limit: &planner::Limit) -> String {
+    let stats = planner::Stats::default();
+    let what = planner::limit_progress(limit, &stats);
     match limit {
-        planner::Limit::Time => "time limit reached before an answer (raise --timeout)".into(),
-        planner::Limit::Steps { max } => format!("no plan within {max} steps (raise --max-steps)"),
-        planner::Limit::Memory { mb } => {
-            format!("memory limit of {mb} MiB reached before an answer (raise --max-memory)")
-        }
-        planner::Limit::Cancelled => "cancelled".into(),
-        planner::Limit::EngineFault => {
-            "internal error: the engine's plan failed validation and was withheld".into()
+        planner::Limit::Time { .. } => format!("{what} before an answer (raise --timeout)"),
+        planner::Limit::Steps { .. } => format!("{what} (raise --max-steps)"),
+        planner::Limit::Memory { .. } => format!("{what} (raise --max-memory)"),
+        planner::Limit::Cancelled | planner::Limit::Work { .. } | planner::Limit::EngineFault => {
+            what
         }
     }
 }
 
-/// Ground a loaded problem; too large is a limit, an inconsistent model a bug.
-pub fn ground(loaded: &Loaded) -> Result<Task, Failure> {
-    planner::ground(&loaded.program).map_err(|e| match e {
+/// A limit with how far the search got and how to raise it.
+pub fn limit_report(limit: &planner::Limit, stats: &Stats, o: &PlanOptions) -> String {
+    format!(
+        "{}{}",
+        planner::limit_progress(limit, stats),
+        raise_hint(limit, o)
+    )
+}
+
+fn raise_hint(limit: &planner::Limit, o: &PlanOptions) -> &'static str {
+    match limit {
+        planner::Limit::Time { .. } => " (raise --timeout)",
+        planner::Limit::Steps { .. } => " (raise --max-steps)",
+        planner::Limit::Memory { .. } if o.max_memory.is_some() => " (raise --max-memory)",
+        planner::Limit::Memory { .. } => {
+            " (the default budget is half the machine's memory; --max-memory sets another)"
+        }
+        planner::Limit::Cancelled | planner::Limit::Work { .. } | planner::Limit::EngineFault => "",
+    }
+}
+
+/// The one-word kind of a limit, for JSON.
+pub fn limit_kind(limit: &planner::Limit) -> &'static str {
+    match limit {
+        planner::Limit::Time { .. } => "time",
+        planner::Limit::Steps { .. } => "steps",
+        planner::Limit::Memory { .. } => "memory",
+        planner::Limit::Cancelled => "cancelled",
+        planner::Limit::Work { .. } => "work",
+        planner::Limit::EngineFault => "engine_fault",
+    }
+}
+
+/// Ground a loaded problem under the planner's options; too large or a limit is a limit, an
+/// inconsistent model a bug (a grounding failure as a `Failure`, was `ground_failed`).
+pub fn ground(loaded: &Loaded, popts: &planner::Options, o: &PlanOptions) -> Result<Task, Failure> {
+    planner::ground_with(&loaded.program, popts).map_err(|e| match &e {
         planner::GroundError::TooLarge { .. } => Failure::Limit(e.to_string()),
+        planner::GroundError::Limit { limit, .. } => {
+            Failure::Limit(format!("{e}{}", raise_hint(limit, o)))
+        }
         planner::GroundError::BadModel(_) => Failure::Internal(e.to_string()),
     })
 }
@@ -42,6 +78,8 @@ pub struct PlanReport {
     pub task: Task,
     pub outcome: Outcome,
     pub stats: Stats,
+    /// The options as given (for the limit's hint).
+    pub opts: PlanOptions,
 }
 
 /// Plan `input` with `opts`.
@@ -52,18 +90,19 @@ pub fn plan(
 ) -> Result<PlanReport, Failure> {
     let popts = opts.to_planner()?;
     let loaded = load(input)?;
-    plan_loaded(loaded, &popts, progress)
+    plan_loaded(loaded, opts, &popts, progress)
 }
 
 /// Plan a problem already loaded (the REPL plans its edited state this way).
 pub fn plan_loaded(
     loaded: Loaded,
+    opts: &PlanOptions,
     popts: &planner::Options,
     progress: &dyn Progress,
 ) -> Result<PlanReport, Failure> {
     progress.phase(Phase::Grounding);
     let t0 = Instant::now();
-    let task = ground(&loaded)?;
+    let task = ground(&loaded, popts, opts)?;
     let ground_time = t0.elapsed();
     progress.phase(Phase::Searching);
     let outcome = planner::solve(&task, popts);
@@ -74,6 +113,7 @@ pub fn plan_loaded(
         task,
         outcome,
         stats,
+        opts: opts.clone(),
     })
 }
 
@@ -100,7 +140,9 @@ impl PlanReport {
                 diagnostic: Box::new(planner::outcome_diagnostic(program, &self.task, why)),
                 reason: planner::render_why(program, &self.task, why),
             }),
-            Outcome::LimitReached { limit, .. } => Some(Failure::Limit(limit_text(limit))),
+            Outcome::LimitReached { limit, .. } => {
+                Some(Failure::Limit(limit_report(limit, &self.stats, &self.opts)))
+            }
         }
     }
 
@@ -153,6 +195,7 @@ impl PlanReport {
                 ..
             } => json!({
                 "outcome": "solved", "engine": engine.name(), "optimal": optimal,
+                "bounds": bounds_json(&self.stats.bounds),
                 "n_steps": plan.steps.len(), "n_actions": plan.n_actions(),
                 "steps": steps_json(&self.loaded.program, &self.task, plan),
                 "stats": stats_json(&self.stats),
@@ -164,8 +207,17 @@ impl PlanReport {
                 };
                 let mut v = self.failure().map_or(Value::Null, |f| f.to_json("plan"));
                 v["outcome"] = json!(outcome);
-                if let Outcome::Unsolvable { why, .. } = &self.outcome {
-                    v["reason"] = json!(planner::render_why(&self.loaded.program, &self.task, why));
+                match &self.outcome {
+                    Outcome::Unsolvable { why, .. } => {
+                        v["reason"] =
+                            json!(planner::render_why(&self.loaded.program, &self.task, why));
+                    }
+                    Outcome::LimitReached { limit, .. } => {
+                        v["limit"] = json!(limit_report(limit, &self.stats, &self.opts));
+                        v["limit_kind"] = json!(limit_kind(limit));
+                        v["bounds"] = bounds_json(&self.stats.bounds);
+                    }
+                    Outcome::Solved { .. } => {}
                 }
                 v["stats"] = stats_json(&self.stats);
                 return v;
@@ -198,6 +250,11 @@ pub fn steps_json(program: &lang::model::Program, task: &Task, plan: &Plan) -> V
     )
 }
 
+/// The step bounds as JSON.
+pub fn bounds_json(b: &planner::Bounds) -> Value {
+    json!({"lower": b.lower, "lower_source": b.source.name(), "upper": b.upper, "met": b.met()})
+}
+
 /// The planner's figures as JSON.
 pub fn stats_json(stats: &Stats) -> Value {
     json!({
@@ -206,7 +263,8 @@ pub fn stats_json(stats: &Stats) -> Value {
         "levels": stats.levels,
         "level_off": stats.level_off,
         "mutex_pairs": stats.mutex_pairs,
-        "lower_bound": stats.lower_bound,
+        "lower_bound": stats.bounds.lower,
+        "peak_bytes": stats.peak_bytes,
         "nodes": stats.nodes,
         "memo_hits": stats.memo_hits,
         "memo_size": stats.memo_size,

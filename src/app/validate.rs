@@ -151,7 +151,8 @@ pub fn solved_from_plan(
     progress.phase(Phase::Validating);
     let valid = check_plan(loaded, plan)?;
     progress.phase(Phase::Grounding);
-    let task = ground(&valid.loaded)?;
+    let opts = super::options::PlanOptions::default();
+    let task = ground(&valid.loaded, &opts.to_planner()?, &opts)?;
     let index: std::collections::HashMap<
         (lang::model::ActionId, &[lang::model::ObjectId]),
         planner::OpId,

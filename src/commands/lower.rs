@@ -27,7 +27,12 @@ pub fn run(args: &LowerArgs, color: bool) -> u8 {
     };
     let done = {
         let progress = crate::progress::Spinner::new();
-        app::lower::lower(&input, &args.opts.to_app(), plan.as_ref(), &progress)
+        app::lower::lower(
+            &input,
+            &args.opts.to_app_cancellable(),
+            plan.as_ref(),
+            &progress,
+        )
     };
     let done = match done {
         Ok(l) => l,

@@ -1,14 +1,18 @@
 //! `asmplan plan`: plan a problem through the application layer and print the steps and
 //! statistics (or JSON), and optionally write the plan in IPC format (`-o -`: standard output).
 //! Moved to `app::plan`: `options` (now `app::options`), `limit_text`, `to_json`, `ipc_text`;
-//! the spinner is now `crate::progress`.
+//! the spinner is now `crate::progress`. Also the planner options every command shares that
+//! need the process: the memory budget read from the machine, and the Ctrl-C handler.
 
-use crate::app::{self, plan::limit_text};
+use crate::app::{self, exit, plan::limit_report};
 use crate::cli::PlanArgs;
 use crate::{out, pipeline};
 use lang::SourceDb;
 use lang::model::Program;
 use planner::{Outcome, Task};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
 
 pub fn run(args: &PlanArgs, color: bool) -> u8 {
     let fail = |f: &app::Failure| super::fail("plan", f, args.json, color, None);
@@ -30,9 +34,10 @@ pub fn run(args: &PlanArgs, color: bool) -> u8 {
         Ok(i) => i,
         Err(f) => return fail(&f),
     };
+    let opts = args.opts.to_app_cancellable();
     let report = {
         let progress = crate::progress::Spinner::new();
-        app::plan::plan(&input, &args.opts.to_app(), &progress)
+        app::plan::plan(&input, &opts, &progress)
     };
     let report = match report {
         Ok(r) => r,
@@ -59,6 +64,7 @@ pub fn run(args: &PlanArgs, color: bool) -> u8 {
         &report.task,
         &report.outcome,
         &report.stats,
+        &opts,
         color,
     );
     // With `-o -` the plan owns standard output; the report goes to standard error.
@@ -70,6 +76,42 @@ pub fn run(args: &PlanArgs, color: bool) -> u8 {
     report.exit_code()
 }
 
+/// The memory budget when `--max-memory` is not given: half the machine's memory
+/// (`MemTotal` in /proc/meminfo), else the planner's fallback. Documented in docs/cli.md.
+pub fn default_memory_mb() -> usize {
+    let total_kb = std::fs::read_to_string("/proc/meminfo").ok().and_then(|m| {
+        m.lines()
+            .find(|l| l.starts_with("MemTotal:"))
+            .and_then(|l| l.split_whitespace().nth(1))
+            .and_then(|v| v.parse::<usize>().ok())
+    });
+    match total_kb {
+        Some(kb) if kb >= 2048 => kb / 1024 / 2,
+        _ => planner::DEFAULT_MAX_MEMORY_MB,
+    }
+}
+
+/// The flag raised by Ctrl-C. The handler is installed once, here in the root: the first
+/// Ctrl-C asks the planner to stop (it does within 0.2 s and the command prints what it had,
+/// exiting 4); if the process is still running a second later (it was past planning, e.g.
+/// simulating), it exits 4 itself.
+pub fn cancel_flag() -> Arc<AtomicBool> {
+    static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let raised = flag.clone();
+        // Another handler (the REPL's) may own Ctrl-C already; then it does the cancelling.
+        let _ = ctrlc::set_handler(move || {
+            raised.store(true, Ordering::SeqCst);
+            std::thread::sleep(Duration::from_secs(1));
+            eprintln!("error: cancelled");
+            std::process::exit(i32::from(exit::LIMIT));
+        });
+        flag
+    })
+    .clone()
+}
+
 /// The human report for stdout; the diagnostic or limit message goes to stderr here.
 fn report_text(
     db: &SourceDb,
@@ -77,6 +119,7 @@ fn report_text(
     task: &Task,
     outcome: &Outcome,
     stats: &planner::Stats,
+    o: &app::PlanOptions,
     color: bool,
 ) -> String {
     let mut out = String::new();
@@ -98,6 +141,7 @@ fn report_text(
                 plan.n_actions(),
                 engine.name()
             ));
+            out.push_str(&bounds_line(&stats.bounds));
             out.push_str(&planner::render_plan(program, task, plan));
         }
         Outcome::Unsolvable { why, .. } => {
@@ -109,10 +153,21 @@ fn report_text(
             ));
         }
         Outcome::LimitReached { limit, .. } => {
-            out::eprintln(&format!("error: {}", limit_text(limit)));
+            out::eprintln(&format!("error: {}", limit_report(limit, stats, o)));
         }
     }
     out.push('\n');
     out.push_str(&planner::render_stats(stats));
     out
+}
+
+/// `bounds: 8 <= steps <= 8 (lower bound from resource landmarks)`, the line under the plan.
+fn bounds_line(b: &planner::Bounds) -> String {
+    let upper = b.upper.map_or("?".to_string(), |u| u.to_string());
+    format!(
+        "bounds: {} <= steps <= {upper} (lower bound from {}{})\n",
+        b.lower,
+        b.source.name(),
+        if b.met() { "; they meet" } else { "" }
+    )
 }

@@ -39,7 +39,7 @@ fn run_inner(args: &RunArgs, color: bool) -> Result<u8, Failure> {
         let progress = crate::progress::Spinner::new();
         app::run::run(
             &input,
-            &args.opts.to_app(),
+            &args.opts.to_app_cancellable(),
             plan.as_ref(),
             &faults,
             &progress,

@@ -37,7 +37,7 @@ impl Session {
             program,
             warnings: Vec::new(),
         };
-        let report = match app::plan::plan_loaded(loaded, &popts, &app::Quiet) {
+        let report = match app::plan::plan_loaded(loaded, &opts, &popts, &app::Quiet) {
             Ok(r) => r,
             Err(f) => return Reply::say(format!("error: {f}")),
         };

@@ -9,9 +9,7 @@ fn frame_prints_eight_proven_optimal_steps() {
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let out = stdout(&o);
     assert!(
-        out.starts_with(
-            "plan: 8 steps, 8 actions (engine graphplan; the step count is proven optimal)\n"
-        ),
+        out.starts_with("plan: 8 steps, 8 actions (engine ff; the step count is proven optimal)\n"),
         "{out}"
     );
     assert_eq!(
@@ -69,8 +67,12 @@ fn json_has_the_steps_and_the_engine() {
     assert_eq!(code(&o), 0);
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
     assert_eq!(v["outcome"], "solved");
-    assert_eq!(v["engine"], "graphplan");
+    assert_eq!(
+        v["engine"], "ff",
+        "auto answers with FF when the bounds meet"
+    );
     assert_eq!(v["optimal"], true);
+    assert_eq!(v["bounds"]["met"], true);
     assert_eq!(v["n_steps"], 6);
     assert_eq!(v["schema"], 1);
     assert_eq!(v["steps"][0]["step"], 1, "steps count from 1");
