@@ -22,6 +22,7 @@ impl Spinner {
         if let Ok(style) = ProgressStyle::with_template("{spinner} {msg}… {elapsed}") {
             bar.set_style(style);
         }
+        bar.set_message("loading");
         bar.enable_steady_tick(Duration::from_millis(100));
         Spinner { bar: Some(bar) }
     }
