@@ -83,8 +83,15 @@ pub fn exec(script: &Source, dry_run: bool, progress: &dyn Progress) -> Result<E
         },
         Err(e) => {
             let f = runtime_failure(&name, text, &map, &e);
+            // A script that does not parse is bad input (exit 1), its context kept.
             let f = if e.kind == stdlib::ErrorKind::Syntax {
-                Failure::Unusable(f.message())
+                let mut text = f.message();
+                if let Failure::Exec { context, .. } = &f {
+                    for c in context {
+                        text.push_str(&format!("\n  = {c}"));
+                    }
+                }
+                Failure::Unusable(text)
             } else {
                 f
             };
