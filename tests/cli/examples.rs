@@ -11,7 +11,7 @@ const EXAMPLES: &[(&str, i32, &str)] = &[
     (
         "frame",
         0,
-        "plan: 8 steps, 8 actions (engine graphplan; the step count is proven optimal)",
+        "plan: 8 steps, 8 actions (engine ff; the step count is proven optimal)",
     ),
     ("two_arms", 0, "plan: 8 steps, 16 actions"),
     ("kitting", 0, "plan: 6 steps, 6 actions"),

@@ -9,9 +9,7 @@ fn frame_prints_eight_proven_optimal_steps() {
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let out = stdout(&o);
     assert!(
-        out.starts_with(
-            "plan: 8 steps, 8 actions (engine graphplan; the step count is proven optimal)\n"
-        ),
+        out.starts_with("plan: 8 steps, 8 actions (engine ff; the step count is proven optimal)\n"),
         "{out}"
     );
     assert_eq!(
@@ -69,8 +67,10 @@ fn json_has_the_steps_and_the_engine() {
     assert_eq!(code(&o), 0);
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
     assert_eq!(v["outcome"], "solved");
-    assert_eq!(v["engine"], "graphplan");
+    assert_eq!(v["engine"], "ff");
     assert_eq!(v["optimal"], true);
+    assert_eq!(v["bounds"]["lower"], 6);
+    assert_eq!(v["bounds"]["upper"], 6);
     assert_eq!(v["n_steps"], 6);
     assert_eq!(v["steps"][0][0]["action"], "Mount");
     assert!(v["stats"]["operators"].as_u64().is_some());
@@ -166,4 +166,20 @@ fn pddl_input_plans_too() {
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert!(stdout(&o).starts_with("plan: "), "{}", stdout(&o));
+}
+
+#[test]
+fn any_timeout_is_accepted_or_refused_clearly() {
+    let o = asmplan(&["plan", "examples/frame.asm", "--timeout", "1e19"]);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(stderr(&o).contains("is too large"), "{}", stderr(&o));
+    let o = asmplan(&["plan", "examples/frame.asm", "--timeout", "1e9"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains(
+            "\nbounds: 8 <= steps <= 8 (lower bound from resource landmarks; they meet)\n"
+        ),
+        "{}",
+        stdout(&o)
+    );
 }
