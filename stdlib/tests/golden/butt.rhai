@@ -1,5 +1,5 @@
 // Robot program for problem `butt` (domain `welding`), lowered by asmplan 0.1.0 from examples/butt.asm.
-// Plan: 3 steps, 3 actions, found by the graphplan planner. Robot: arm.
+// Plan: 3 steps, 3 actions, found by the ff planner. Robot: arm.
 // Engine: asmplan's sandboxed Rhai (no files, modules or eval); the robot API is docs/robot-api.md.
 // Run it with `asmplan exec FILE.rhai --dry-run`. Change the .asm file and lower again rather than edit this.
 

@@ -1,5 +1,5 @@
 // Robot program for problem `frame` (domain `welding`), lowered by asmplan 0.1.0 from examples/frame.asm.
-// Plan: 8 steps, 8 actions, found by the graphplan planner. Robot: arm.
+// Plan: 8 steps, 8 actions, found by the ff planner. Robot: arm.
 // Engine: asmplan's sandboxed Rhai (no files, modules or eval); the robot API is docs/robot-api.md.
 // Run it with `asmplan exec FILE.rhai --dry-run`. Change the .asm file and lower again rather than edit this.
 
@@ -74,42 +74,42 @@ let left = object("left");
 
 // ---- plan: 8 steps ----
 
-// step 1 of 8: PickAndPlace(arm, tray, f_right, bottom)
+// step 1 of 8: PickAndPlace(arm, tray, f_bottom, bottom)
 begin_step(1);
-PickAndPlace(arm, tray, f_right, bottom);
+PickAndPlace(arm, tray, f_bottom, bottom);
 end_step(1);
 
-// step 2 of 8: PickAndPlace(arm, tray, f_top, right)
+// step 2 of 8: PickAndPlace(arm, tray, f_right, right)
 begin_step(2);
-PickAndPlace(arm, tray, f_top, right);
+PickAndPlace(arm, tray, f_right, right);
 end_step(2);
 
-// step 3 of 8: WeldCorner90(arm, bottom, right, f_right, f_top)
+// step 3 of 8: PickAndPlace(arm, tray, f_top, top)
 begin_step(3);
-WeldCorner90(arm, bottom, right, f_right, f_top);
+PickAndPlace(arm, tray, f_top, top);
 end_step(3);
 
-// step 4 of 8: PickAndPlace(arm, tray, f_left, top)
+// step 4 of 8: PickAndPlace(arm, tray, f_left, left)
 begin_step(4);
-PickAndPlace(arm, tray, f_left, top);
+PickAndPlace(arm, tray, f_left, left);
 end_step(4);
 
-// step 5 of 8: WeldCorner90(arm, right, top, f_top, f_left)
+// step 5 of 8: WeldCorner90(arm, bottom, right, f_bottom, f_right)
 begin_step(5);
-WeldCorner90(arm, right, top, f_top, f_left);
+WeldCorner90(arm, bottom, right, f_bottom, f_right);
 end_step(5);
 
-// step 6 of 8: PickAndPlace(arm, tray, f_bottom, left)
+// step 6 of 8: WeldCorner90(arm, right, top, f_right, f_top)
 begin_step(6);
-PickAndPlace(arm, tray, f_bottom, left);
+WeldCorner90(arm, right, top, f_right, f_top);
 end_step(6);
 
-// step 7 of 8: WeldCorner90(arm, top, left, f_left, f_bottom)
+// step 7 of 8: WeldCorner90(arm, top, left, f_top, f_left)
 begin_step(7);
-WeldCorner90(arm, top, left, f_left, f_bottom);
+WeldCorner90(arm, top, left, f_top, f_left);
 end_step(7);
 
-// step 8 of 8: WeldCorner90(arm, left, bottom, f_bottom, f_right)
+// step 8 of 8: WeldCorner90(arm, left, bottom, f_left, f_bottom)
 begin_step(8);
-WeldCorner90(arm, left, bottom, f_bottom, f_right);
+WeldCorner90(arm, left, bottom, f_left, f_bottom);
 end_step(8);

@@ -1,5 +1,5 @@
 // Robot program for problem `two_arms` (domain `welding`), lowered by asmplan 0.1.0 from examples/two_arms.asm.
-// Plan: 8 steps, 16 actions, found by the graphplan planner. Robots: west, east (one track each per step).
+// Plan: 8 steps, 16 actions, found by the ff planner. Robots: west, east (one track each per step).
 // Engine: asmplan's sandboxed Rhai (no files, modules or eval); the robot API is docs/robot-api.md.
 // Run it with `asmplan exec FILE.rhai --dry-run`. Change the .asm file and lower again rather than edit this.
 
@@ -131,36 +131,36 @@ track(east);
 PickAndPlace(east, tray_e, et, e2);
 end_step(2);
 
-// step 3 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w1, w2, wr, wt), WeldCorner90(east, e1, e2, er, et)
+// step 3 of 8 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wl, w3), PickAndPlace(east, tray_e, el, e3)
 begin_step(3);
-track(west);
-WeldCorner90(west, w1, w2, wr, wt);
-track(east);
-WeldCorner90(east, e1, e2, er, et);
-end_step(3);
-
-// step 4 of 8 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wl, w3), PickAndPlace(east, tray_e, el, e3)
-begin_step(4);
 track(west);
 PickAndPlace(west, tray_w, wl, w3);
 track(east);
 PickAndPlace(east, tray_e, el, e3);
-end_step(4);
+end_step(3);
 
-// step 5 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w2, w3, wt, wl), WeldCorner90(east, e2, e3, et, el)
-begin_step(5);
-track(west);
-WeldCorner90(west, w2, w3, wt, wl);
-track(east);
-WeldCorner90(east, e2, e3, et, el);
-end_step(5);
-
-// step 6 of 8 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wb, w4), PickAndPlace(east, tray_e, eb, e4)
-begin_step(6);
+// step 4 of 8 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wb, w4), PickAndPlace(east, tray_e, eb, e4)
+begin_step(4);
 track(west);
 PickAndPlace(west, tray_w, wb, w4);
 track(east);
 PickAndPlace(east, tray_e, eb, e4);
+end_step(4);
+
+// step 5 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w1, w2, wr, wt), WeldCorner90(east, e1, e2, er, et)
+begin_step(5);
+track(west);
+WeldCorner90(west, w1, w2, wr, wt);
+track(east);
+WeldCorner90(east, e1, e2, er, et);
+end_step(5);
+
+// step 6 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w2, w3, wt, wl), WeldCorner90(east, e2, e3, et, el)
+begin_step(6);
+track(west);
+WeldCorner90(west, w2, w3, wt, wl);
+track(east);
+WeldCorner90(east, e2, e3, et, el);
 end_step(6);
 
 // step 7 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w3, w4, wl, wb), WeldCorner90(east, e3, e4, el, eb)
