@@ -73,6 +73,8 @@ fn json_has_the_steps_and_the_engine() {
     );
     assert_eq!(v["optimal"], true);
     assert_eq!(v["bounds"]["met"], true);
+    assert_eq!(v["bounds"]["lower"], 6);
+    assert_eq!(v["bounds"]["upper"], 6);
     assert_eq!(v["n_steps"], 6);
     assert_eq!(v["schema"], 1);
     assert_eq!(v["steps"][0]["step"], 1, "steps count from 1");
@@ -170,4 +172,20 @@ fn pddl_input_plans_too() {
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert!(stdout(&o).starts_with("plan: "), "{}", stdout(&o));
+}
+
+#[test]
+fn any_timeout_is_accepted_or_refused_clearly() {
+    let o = asmplan(&["plan", "examples/frame.asm", "--timeout", "1e19"]);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(stderr(&o).contains("is too large"), "{}", stderr(&o));
+    let o = asmplan(&["plan", "examples/frame.asm", "--timeout", "1e9"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains(
+            "\nbounds: 8 <= steps <= 8 (lower bound from resource landmarks; they meet)\n"
+        ),
+        "{}",
+        stdout(&o)
+    );
 }
