@@ -58,6 +58,7 @@ pub enum Engine {
     Graphplan,
     Ff,
     Bfs,
+    Sat,
 }
 
 #[derive(Args, Debug, Clone)]

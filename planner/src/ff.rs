@@ -31,7 +31,7 @@ pub fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Stats) -> 
                 Engine::Ff,
                 format!("goal agenda: {groups} independent goal groups"),
             ));
-            return finish(task, seq, &h, stats, t0);
+            return finish(task, seq, &h, budget, stats, t0);
         }
         Ok(None) => {}
         Err(l) => {
@@ -56,13 +56,14 @@ pub fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Stats) -> 
     match result {
         Ok(Some(seq)) => {
             let t1 = Instant::now();
-            let plan = pack(task, &seq);
+            let plan = crate::postprocess::shorten_within(task, &pack(task, &seq), budget);
             stats.phase("pack", t1);
             stats.attempts.push((
                 Engine::Ff,
                 format!(
-                    "{} actions packed into {} steps",
+                    "{} actions, {} after post-processing, packed into {} steps",
                     seq.len(),
+                    plan.n_actions(),
                     plan.steps.len()
                 ),
             ));
@@ -89,17 +90,25 @@ pub fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Stats) -> 
     }
 }
 
-fn finish(task: &Task, seq: Vec<OpId>, h: &Relaxed, stats: &mut Stats, t0: Instant) -> Outcome {
+fn finish(
+    task: &Task,
+    seq: Vec<OpId>,
+    h: &Relaxed,
+    budget: &Budget,
+    stats: &mut Stats,
+    t0: Instant,
+) -> Outcome {
     stats.nodes += h.evals;
     stats.phase("ff", t0);
     let t1 = Instant::now();
-    let plan = pack(task, &seq);
+    let plan = crate::postprocess::shorten_within(task, &pack(task, &seq), budget);
     stats.phase("pack", t1);
     stats.attempts.push((
         Engine::Ff,
         format!(
-            "{} actions packed into {} steps",
+            "{} actions, {} after post-processing, packed into {} steps",
             seq.len(),
+            plan.n_actions(),
             plan.steps.len()
         ),
     ));

@@ -17,6 +17,8 @@ mod ground;
 mod join;
 pub mod landmarks;
 pub mod pack;
+pub mod postprocess;
+pub mod sat;
 mod solve;
 pub mod task;
 mod validate;

@@ -19,6 +19,8 @@ pub enum Engine {
     Ff,
     /// Breadth-first search over states: the reference, for tiny problems.
     Bfs,
+    /// Planning as satisfiability between FF's plan and the lower bound (`sat`).
+    Sat,
 }
 
 impl Engine {
@@ -28,6 +30,7 @@ impl Engine {
             Engine::Graphplan => "graphplan",
             Engine::Ff => "ff",
             Engine::Bfs => "bfs",
+            Engine::Sat => "sat",
         }
     }
 }
@@ -55,6 +58,8 @@ pub enum Limit {
         mb: usize,
     },
     Cancelled,
+    /// An engine's work budget (SAT conflicts) ran out.
+    Work,
     /// An engine produced a plan that failed validation (a bug); the plan was withheld.
     EngineFault,
 }
@@ -151,6 +156,7 @@ pub const ENGINES: &[(&str, Engine, EngineFn)] = &[
     ("graphplan", Engine::Graphplan, graphplan::run),
     ("ff", Engine::Ff, ff::run),
     ("bfs", Engine::Bfs, bfs::run),
+    ("sat", Engine::Sat, crate::sat::run),
 ];
 
 /// Plans `task` with the engine and limits in `opts`.
@@ -238,7 +244,8 @@ fn trivial(task: &Task, stats: &mut Stats) -> Option<Outcome> {
 /// Graphplan within a budget, then FF with what is left. With `optimal`, Graphplan alone.
 fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
     if opts.optimal {
-        return graphplan::run(task, opts, budget, stats);
+        // SAT between FF's plan and the lower bound: proves what Graphplan's search cannot.
+        return crate::sat::run(task, opts, budget, stats);
     }
     let slice = budget.remaining().map_or(Duration::from_secs(2), |r| {
         (r / 3).min(Duration::from_secs(2))

@@ -337,7 +337,7 @@ pub fn frames(k: usize) -> String {
 }
 
 #[test]
-fn frames_need_eight_steps_each_and_graphplan_proves_it() {
+fn frames_need_eight_steps_each_and_the_optimal_search_proves_it() {
     for k in [1, 2, 3] {
         let out = support::check_plan_program(
             &support::compile(&frames(k)),
@@ -348,7 +348,7 @@ fn frames_need_eight_steps_each_and_graphplan_proves_it() {
         );
         assert!(
             out.starts_with(&format!(
-                "solved by graphplan in {} steps, {} actions, optimal",
+                "solved by sat in {} steps, {} actions, optimal",
                 8 * k,
                 8 * k
             )),

@@ -27,7 +27,7 @@ fn frame_is_eight_steps_proven_optimal() {
         },
     );
     assert!(
-        text.starts_with("solved by graphplan in 8 steps, 8 actions, optimal"),
+        text.starts_with("solved by sat in 8 steps, 8 actions, optimal"),
         "{text}"
     );
     assert!(matches!(outcome, Outcome::Solved { optimal: true, .. }));
@@ -60,7 +60,7 @@ fn kitting_needs_negative_preconditions() {
         },
     );
     assert!(
-        text.starts_with("solved by graphplan in 6 steps, 6 actions, optimal"),
+        text.starts_with("solved by sat in 6 steps, 6 actions, optimal"),
         "{text}"
     );
 }

@@ -92,10 +92,11 @@ pub fn options(o: &PlanOpts) -> Result<Options, String> {
         CliEngine::Graphplan => Engine::Graphplan,
         CliEngine::Ff => Engine::Ff,
         CliEngine::Bfs => Engine::Bfs,
+        CliEngine::Sat => Engine::Sat,
     };
-    if o.optimal && !matches!(engine, Engine::Auto | Engine::Graphplan) {
+    if o.optimal && !matches!(engine, Engine::Auto | Engine::Graphplan | Engine::Sat) {
         return Err(format!(
-            "--optimal needs --engine graphplan (or auto); {} does not prove step counts",
+            "--optimal needs --engine sat, graphplan or auto; {} does not prove step counts",
             engine.name()
         ));
     }
@@ -220,6 +221,10 @@ pub(crate) fn limit_text(limit: &planner::Limit) -> String {
             format!("memory limit of {mb} MiB reached before an answer (raise --max-memory)")
         }
         planner::Limit::Cancelled => "cancelled".into(),
+        planner::Limit::Work => {
+            "the SAT engine's conflict budget ran out before a proof (try --engine graphplan)"
+                .into()
+        }
         planner::Limit::EngineFault => {
             "internal error: the engine's plan failed validation and was withheld".into()
         }
