@@ -8,10 +8,10 @@
 //! plan so far. A result is kept only when it has fewer actions and no more steps.
 //! Knows nothing of the engine that found the plan.
 
-use crate::bfs::apply;
 use crate::bits::BitSet;
 use crate::budget::Budget;
 use crate::pack::pack;
+use crate::task::apply;
 use crate::task::{OpId, Plan, Task};
 use crate::validate::validate;
 use std::collections::{HashMap, VecDeque};
@@ -44,7 +44,7 @@ impl Work {
 
 /// A plan no longer than `plan` in actions or steps, as short as the budget finds.
 pub fn shorten(task: &Task, plan: &Plan) -> Plan {
-    shorten_within(task, plan, &Budget::new(None, None, None))
+    shorten_within(task, plan, &Budget::new(&crate::vocab::Options::default()))
 }
 
 /// [`shorten`] under a budget: the clock and cancel flag stop it early, the memory bound
@@ -61,7 +61,7 @@ pub fn shorten_within(task: &Task, plan: &Plan, budget: &Budget) -> Plan {
     let state_bytes = words * 8 * 2 + 96;
     let max_states = MAX_STATES
         .min(MAX_STATE_BYTES / state_bytes)
-        .min(budget.max_bytes.map_or(usize::MAX, |b| b / 4 / state_bytes));
+        .min(budget.max_bytes / 4 / state_bytes);
     loop {
         let before = seq.len();
         seq = eliminate_within(task, &seq, &mut work);

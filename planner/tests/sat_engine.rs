@@ -8,7 +8,7 @@
 
 mod support;
 
-use planner::bfs::{self, Reference};
+use planner::reference::{self as bfs, Reference};
 use planner::{Engine, Options, Outcome, Plan, Task};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
@@ -184,7 +184,7 @@ fn bounds_meeting_need_no_sat_call() {
         } => {
             assert_eq!(plan.steps.len(), 3);
             assert!(*optimal);
-            assert_eq!(stats.lower_bound, 3);
+            assert_eq!(stats.bounds.lower, 3);
             assert!(
                 stats.attempts.iter().any(|a| a.1.contains("no SAT call")),
                 "{:?}",

@@ -13,8 +13,10 @@ mod solver;
 use crate::budget::Budget;
 use crate::graph::Graph;
 use crate::landmarks::ResourceBound;
-use crate::solve::{Engine, Limit, Options, Outcome, Stats, Why, limit, solved, unsolvable};
 use crate::task::{FactId, Plan, Task};
+use crate::vocab::{
+    BoundSource, Engine, Limit, Options, Outcome, Stats, Structure, Why, limit, solved, unsolvable,
+};
 use encode::{Index, Size, encode, mutex_pairs};
 use solver::{Answer, Solver};
 use std::time::Instant;
@@ -40,14 +42,19 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
         Err(done) => return *done,
     };
     let t1 = Instant::now();
-    if let Err(l) = budget.check_memory(4 * Graph::bytes_per_level(task.facts.len())) {
-        stats
-            .attempts
-            .push((Engine::Sat, format!("planning graph would not fit: {l:?}")));
-        return fallback(upper, opts, l, stats);
-    }
-    let mut lb = ResourceBound::new(task).bound(&task.goal);
-    let mut graph = Graph::new(task);
+    let mut graph = match Graph::new(task, budget) {
+        Ok(g) => g,
+        Err(l) => {
+            stats
+                .attempts
+                .push((Engine::Sat, format!("planning graph would not fit: {l:?}")));
+            return fallback(upper, opts, l, stats);
+        }
+    };
+    let landmarks = ResourceBound::new(task).bound(&task.goal);
+    stats
+        .bounds
+        .raise(landmarks, BoundSource::ResourceLandmarks);
     let first = match first_level(task, &mut graph, budget) {
         Ok(Some(level)) => level,
         Ok(None) => {
@@ -59,8 +66,8 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
         }
         Err(l) => return fallback(upper, opts, l, stats),
     };
-    lb = lb.max(first).max(1);
-    stats.lower_bound = stats.lower_bound.max(lb);
+    stats.bounds.raise(first, BoundSource::GraphLevel);
+    let lb = stats.bounds.lower.max(landmarks).max(first).max(1);
     stats.phase("sat bounds", t1);
     let ub = upper.as_ref().map(|p| p.steps.len());
     if let (Some(plan), Some(ub)) = (&upper, ub)
@@ -70,7 +77,7 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
             Engine::Sat,
             format!("FF's {ub} steps meet the lower bound {lb}: optimal, no SAT call"),
         ));
-        return solved(plan.clone(), Engine::Sat, true, stats);
+        return solved(plan.clone(), Engine::Sat, stats);
     }
     let t2 = Instant::now();
     let index = Index::new(task);
@@ -97,7 +104,7 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
         ) {
             Ok(Some(plan)) => break Ok(Some(plan)),
             Ok(None) => {
-                stats.lower_bound = stats.lower_bound.max(k + 1);
+                stats.bounds.raise(k + 1, BoundSource::SearchProof);
                 k += 1;
             }
             Err(l) => break Err(l),
@@ -106,7 +113,6 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
     stats.nodes += spent;
     stats.levels = stats.levels.max(graph.last() + 1);
     stats.level_off = graph.level_off();
-    stats.graph_bytes = stats.graph_bytes.max(graph.bytes());
     stats.phase("sat", t2);
     match result {
         Ok(Some(plan)) => {
@@ -116,7 +122,7 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
                     "horizons {lb}..{k}: UNSAT below {k}, SAT at {k} ({spent} conflicts), optimal"
                 ),
             ));
-            solved(plan, Engine::Sat, true, stats)
+            solved(plan, Engine::Sat, stats)
         }
         Ok(None) => match upper {
             Some(plan) => {
@@ -126,7 +132,7 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
                         "horizons {lb}..{k} UNSAT ({spent} conflicts): FF's {k} steps are optimal"
                     ),
                 ));
-                solved(plan, Engine::Sat, true, stats)
+                solved(plan, Engine::Sat, stats)
             }
             None => limit(Limit::EngineFault, stats),
         },
@@ -165,7 +171,7 @@ fn upper_bound(
 /// No proof: FF's plan when the caller takes one that is not proven, else the limit.
 fn fallback(upper: Option<Plan>, opts: &Options, l: Limit, stats: &mut Stats) -> Outcome {
     match upper {
-        Some(plan) if !opts.optimal => solved(plan, Engine::Sat, false, stats),
+        Some(plan) if !opts.optimal => solved(plan, Engine::Sat, stats),
         Some(_) | None => limit(l, stats),
     }
 }
@@ -236,7 +242,10 @@ fn horizon(
         base
     };
     let list_bytes: usize = mutexes.iter().map(|m| m.capacity() * 8).sum();
-    budget.check_memory(graph.bytes() + list_bytes + size.solver_bytes())?;
+    budget.check_memory(
+        Structure::SatClauses,
+        graph.bytes() + list_bytes + size.solver_bytes(),
+    )?;
     let mut solver = Solver::new(budget);
     let vars = encode(
         task,
@@ -249,7 +258,9 @@ fn horizon(
     loop {
         let left = CONFLICT_BUDGET.saturating_sub(*spent);
         if left == 0 {
-            return Err(Limit::Work);
+            return Err(Limit::Work {
+                nodes: CONFLICT_BUDGET,
+            });
         }
         let before = solver.spent();
         let answer = solver.solve(left.min(CHUNK));
@@ -278,8 +289,8 @@ fn horizon(
 /// planner's own formulas (docs/benchmarks.md). `None` when the graph has not the goals by `k`
 /// or does not fit `budget`.
 pub fn dimacs(task: &Task, k: usize, with_mutexes: bool) -> Option<(String, FormulaSize)> {
-    let budget = Budget::new(None, None, None);
-    let mut graph = Graph::new(task);
+    let budget = Budget::new(&Options::default());
+    let mut graph = Graph::new(task, &budget).ok()?;
     graph.build_to(k, &budget).ok()?;
     let index = Index::new(task);
     let mutexes = with_mutexes.then(|| {
