@@ -52,13 +52,14 @@ pub(crate) fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Sta
     match result {
         Ok(Some(seq)) => {
             let t1 = Instant::now();
-            let plan = pack(task, &seq);
+            let plan = crate::postprocess::shorten_within(task, &pack(task, &seq), budget);
             stats.phase("pack", t1);
             stats.attempts.push((
                 Engine::Ff,
                 format!(
-                    "{} actions packed into {} steps",
+                    "{} actions, {} after post-processing, packed into {} steps",
                     seq.len(),
+                    plan.n_actions(),
                     plan.steps.len()
                 ),
             ));

@@ -21,6 +21,7 @@ pub const ENGINES: &[(&str, Engine)] = &[
     ("graphplan", Engine::Graphplan),
     ("ff", Engine::Ff),
     ("bfs", Engine::Bfs),
+    ("sat", Engine::Sat),
 ];
 
 fn engine_fn(engine: Engine) -> EngineFn {
@@ -29,6 +30,7 @@ fn engine_fn(engine: Engine) -> EngineFn {
         Engine::Graphplan => graphplan::run,
         Engine::Ff => ff::run,
         Engine::Bfs => bfs::run,
+        Engine::Sat => crate::sat::run,
     }
 }
 
@@ -127,6 +129,10 @@ fn trivial(task: &Task, stats: &mut Stats) -> Option<Outcome> {
 /// failures prove FF's plan optimal or raise the bound). With `optimal`, Graphplan's levels
 /// must finish: its answer stands, FF's plan only as the ceiling.
 fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
+    if opts.optimal {
+        // SAT between FF's plan and the lower bound proves what Graphplan's search cannot.
+        return crate::sat::run(task, opts, budget, stats);
+    }
     let t0 = Instant::now();
     let mut bound = ResourceBound::new(task);
     stats

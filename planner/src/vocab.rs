@@ -17,6 +17,8 @@ pub enum Engine {
     Ff,
     /// Breadth-first search over states: the reference, for tiny problems.
     Bfs,
+    /// Planning as satisfiability between FF's plan and the lower bound (`planner::sat`).
+    Sat,
 }
 
 impl Engine {
@@ -26,6 +28,7 @@ impl Engine {
             Engine::Graphplan => "graphplan",
             Engine::Ff => "ff",
             Engine::Bfs => "bfs",
+            Engine::Sat => "sat",
         }
     }
 }

@@ -68,9 +68,14 @@ impl PlanOptions {
             Some(name) => engine_named(name)?,
             None => planner::Engine::default(),
         };
-        if self.optimal && !matches!(engine, planner::Engine::Auto | planner::Engine::Graphplan) {
+        if self.optimal
+            && !matches!(
+                engine,
+                planner::Engine::Auto | planner::Engine::Graphplan | planner::Engine::Sat
+            )
+        {
             return Err(Failure::Usage(format!(
-                "--optimal needs --engine graphplan (or auto); {} does not prove step counts",
+                "--optimal needs --engine sat, graphplan or auto; {} does not prove step counts",
                 engine.name()
             )));
         }
