@@ -132,10 +132,12 @@ pub struct RunArgs {
     /// Draw the table from above as SVG.
     #[arg(long)]
     pub svg: Option<PathBuf>,
-    /// Write poses per step for replay.
+    /// Write the motion trace (every body at 30 Hz, joint angles, events; docs/sim.md).
     #[arg(long)]
     pub trace: Option<PathBuf>,
-    /// Inject a fault, e.g. `slip:TUBE`, `missing:TUBE`, `moved:FASTENER` (repeatable).
+    /// Inject a fault (repeatable): `slip:TUBE` (the grip gives way while carried),
+    /// `missing:TUBE` (not in its container), `moved:FASTENER[:DX,DY]` (displaced DX mm along
+    /// its axis and DY mm across; default 0,30).
     #[arg(long)]
     pub fault: Vec<String>,
     /// Overwrite output files if they exist.

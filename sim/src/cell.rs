@@ -12,7 +12,9 @@ use crate::layout::{
 use crate::physics::{
     G_ARM, G_FINGER, G_JAW, G_STATIC, G_TUBE, Part, Phys, from_pose, groups, to_pose,
 };
-use crate::report::{Event, Failure, StepRecord, TraceFrame, WeldRecord};
+use crate::report::{Event, Failure, StepRecord, WeldRecord};
+use crate::trace::{ArmOut, Trace};
+use crate::tracks::Track;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 use stdlib::SceneSpec;
@@ -24,8 +26,8 @@ pub const FINGER_THICK: f64 = 8.0;
 pub const FINGER_WIDTH: f64 = 20.0;
 /// How much wider than the tube each finger stands when open, mm.
 pub const FINGER_OPEN_GAP: f64 = 9.0;
-/// Tube density, kg/mm³ (a thin-walled steel tube's mass spread over the solid capsule).
-const TUBE_DENSITY: f32 = 2.5e-6;
+/// Bases closer than this stand on each other, mm (twice the turret's radius).
+pub const BASE_CLEARANCE: f64 = 120.0;
 
 /// A held tube: the fixed joint formed on a closed, contacting grasp.
 #[derive(Clone, Debug)]
@@ -49,6 +51,9 @@ pub struct ArmRig {
     pub grasp: Option<Grasp>,
     /// The tube the fingers may touch in the current command.
     pub target_tube: Option<usize>,
+    pub limits: kinematics::JointLimits,
+    /// The base yaw at home, from which the base's range is measured.
+    pub home_yaw: f64,
 }
 
 pub struct Clamp {
@@ -81,9 +86,20 @@ pub struct Cell {
     pub command: String,
     pub events: Vec<Event>,
     pub records: Vec<StepRecord>,
-    pub trace: Vec<TraceFrame>,
+    pub trace: Trace,
     pub welds: Vec<WeldRecord>,
     pub failure: Option<Failure>,
+    /// The arm a watchdog failure is blamed on (for naming the track at fault).
+    pub(crate) blame: Option<usize>,
+    /// The command rules, checked on every call before anything moves: the recording
+    /// robot's symbolic cell, the same rules `exec --dry-run` applies.
+    pub(crate) rules: stdlib::RecordingRobot,
+    /// The tracks of the open plan step, queued until `end_step` runs them together.
+    pub(crate) pending: Vec<Track>,
+    /// The robot whose track the next commands belong to.
+    pub(crate) track: Option<stdlib::Handle>,
+    /// The physics engine panicked: nothing more may be simulated.
+    pub(crate) poisoned: bool,
     pub(crate) slip_armed: Vec<usize>,
     /// Welds that are multibody joints (tube indices).
     pub(crate) joined: Vec<(usize, usize)>,
@@ -111,6 +127,20 @@ impl Cell {
         if layout.robots.is_empty() {
             return Err(SetupError::one("the scene has no robot to run the program"));
         }
+        for (i, a) in layout.robots.iter().enumerate() {
+            for b in &layout.robots[i + 1..] {
+                let d = (a.base[0] - b.base[0]).hypot(a.base[1] - b.base[1]);
+                if d < BASE_CLEARANCE {
+                    return Err(SetupError::one(format!(
+                        "robots `{}` and `{}` stand on overlapping bases: {d:.0} mm apart, less than {BASE_CLEARANCE:.0} mm",
+                        a.name, b.name
+                    )));
+                }
+            }
+        }
+        let trace = Trace::new(&Phys::new(config.dt), config.dt, Vec::new(), |_| {
+            String::new()
+        });
         let mut cell = Cell {
             spec: spec.clone(),
             phys: Phys::new(config.dt),
@@ -125,9 +155,14 @@ impl Cell {
             command: String::new(),
             events: Vec::new(),
             records: Vec::new(),
-            trace: Vec::new(),
+            trace,
             welds: Vec::new(),
             failure: None,
+            blame: None,
+            rules: stdlib::RecordingRobot::new(spec),
+            pending: Vec::new(),
+            track: None,
+            poisoned: false,
             slip_armed: Vec::new(),
             joined: Vec::new(),
         };
@@ -139,6 +174,22 @@ impl Cell {
             .filter(|&i| cell.config.slips(&cell.tubes[i].geom.name))
             .collect();
         cell.pose_kinematics(true);
+        let arms = cell
+            .arms
+            .iter()
+            .map(|a| ArmOut {
+                name: a.geom.name.clone(),
+                base: a.geom.base,
+                reach: a.geom.reach,
+                shoulder_height: a.dims.shoulder_height,
+                upper: a.dims.upper,
+                fore: a.dims.fore,
+                tool: a.dims.tool,
+            })
+            .collect();
+        cell.trace = Trace::new(&cell.phys, cell.config.dt, arms, |p| cell.object_of_part(p));
+        cell.check_setup()?;
+        cell.record_trace();
         Ok(cell)
     }
 
@@ -297,7 +348,7 @@ impl Cell {
                 );
                 let c =
                     ColliderBuilder::capsule_x((t.length / 2.0 - t.radius) as f32, t.radius as f32)
-                        .density(TUBE_DENSITY)
+                        .mass(t.mass.max(0.01) as f32)
                         .friction(0.7)
                         .collision_groups(groups(G_TUBE))
                         .user_data(Part::Tube(i as u32).encode())
@@ -398,11 +449,14 @@ impl Cell {
                 let x = f.tool.rotation * Vector3::x();
                 x.y.atan2(x.x)
             };
+            let home_yaw = joints[0];
             self.arms.push(ArmRig {
                 geom: r,
                 dims,
                 joints,
                 yaw,
+                limits: kinematics::JointLimits::default(),
+                home_yaw,
                 links: [links[0], links[1], links[2], links[3], links[4]],
                 fingers: [fingers[0], fingers[1]],
                 finger_gap: size + FINGER_OPEN_GAP,
@@ -469,6 +523,43 @@ impl Cell {
     pub fn tool_pose(&self, arm: usize) -> Isometry3<f64> {
         let a = &self.arms[arm];
         kinematics::forward(&a.dims, &a.joints).tool
+    }
+
+    /// The name of the object a part belongs to (the table is `table`).
+    pub fn object_of_part(&self, p: Part) -> String {
+        match p {
+            Part::Table => "table".into(),
+            Part::Tray(i) => self
+                .layout
+                .containers
+                .get(i as usize)
+                .map_or_else(String::new, |c| c.name.clone()),
+            Part::Pad(i) | Part::Jaw(i) => self
+                .layout
+                .fasteners
+                .get(i as usize)
+                .map_or_else(String::new, |f| f.name.clone()),
+            Part::Tube(i) => self
+                .layout
+                .tubes
+                .get(i as usize)
+                .map_or_else(String::new, |t| t.name.clone()),
+            Part::Link(r, _) | Part::Finger(r, _) => self
+                .layout
+                .robots
+                .get(r as usize)
+                .map_or_else(String::new, |a| a.name.clone()),
+        }
+    }
+
+    /// A collider's pose in the world from its body's pose (valid before the first step).
+    pub fn collider_pose(&self, c: ColliderHandle) -> Option<Pose> {
+        let col = self.phys.world.colliders.get(c)?;
+        let body = self.phys.world.bodies.get(col.parent()?)?;
+        Some(match col.position_wrt_parent() {
+            Some(rel) => *body.position() * *rel,
+            None => *body.position(),
+        })
     }
 
     pub fn tube_index(&self, h: stdlib::Handle) -> Option<usize> {

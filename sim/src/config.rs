@@ -11,17 +11,23 @@ pub enum Fault {
     Slip(String),
     /// The tube is not in its container.
     Missing(String),
-    /// The fastener stands shifted across its axis by `SimConfig::moved_offset` mm.
-    Moved(String),
+    /// The fastener stands displaced from where the program believes it: `along` its axis and
+    /// `across` it (to its left), mm. `moved:F` alone is 30 mm across.
+    Moved {
+        fastener: String,
+        along: f64,
+        across: f64,
+    },
 }
 
+/// Every fault kind, for `--help` and for error messages.
+pub const FAULT_HELP: &str = "slip:TUBE (the grip on TUBE gives way while it is carried), missing:TUBE (TUBE is not in its container), moved:FASTENER[:DX,DY] (the fastener stands displaced DX mm along its axis and DY mm across it; default 0,30)";
+
 impl Fault {
-    /// Parse `slip:TUBE`, `missing:TUBE` or `moved:FASTENER`.
+    /// Parse `slip:TUBE`, `missing:TUBE`, `moved:FASTENER` or `moved:FASTENER:DX,DY`.
     pub fn parse(text: &str) -> Result<Fault, SetupError> {
         let (kind, target) = text.split_once(':').ok_or_else(|| {
-            SetupError::one(format!(
-                "fault `{text}`: expected KIND:NAME (slip:TUBE, missing:TUBE, moved:FASTENER)"
-            ))
+            SetupError::one(format!("fault `{text}`: expected one of {FAULT_HELP}"))
         })?;
         let target = target.trim().to_string();
         if target.is_empty() {
@@ -30,16 +36,49 @@ impl Fault {
         match kind.trim() {
             "slip" => Ok(Fault::Slip(target)),
             "missing" => Ok(Fault::Missing(target)),
-            "moved" => Ok(Fault::Moved(target)),
+            "moved" => {
+                let (name, offset) = match target.split_once(':') {
+                    Some((n, o)) => (n.trim().to_string(), Some(o)),
+                    None => (target.clone(), None),
+                };
+                let (along, across) = match offset {
+                    None => (0.0, 30.0),
+                    Some(o) => {
+                        let nums: Vec<Option<f64>> = o
+                            .split(',')
+                            .map(|x| {
+                                x.trim()
+                                    .parse::<f64>()
+                                    .ok()
+                                    .filter(|v| v.is_finite() && v.abs() <= 1000.0)
+                            })
+                            .collect();
+                        match nums.as_slice() {
+                            [Some(a), Some(b)] => (*a, *b),
+                            _ => {
+                                return Err(SetupError::one(format!(
+                                    "fault `{text}`: the offset must be DX,DY in mm (each within ±1000), e.g. moved:{name}:0.8,0"
+                                )));
+                            }
+                        }
+                    }
+                };
+                Ok(Fault::Moved {
+                    fastener: name,
+                    along,
+                    across,
+                })
+            }
             other => Err(SetupError::one(format!(
-                "fault `{text}`: unknown kind `{other}` (expected slip, missing or moved)"
+                "fault `{text}`: unknown kind `{other}`; the kinds are {FAULT_HELP}"
             ))),
         }
     }
 
     pub fn target(&self) -> &str {
         match self {
-            Fault::Slip(t) | Fault::Missing(t) | Fault::Moved(t) => t,
+            Fault::Slip(t) | Fault::Missing(t) => t,
+            Fault::Moved { fastener, .. } => fastener,
         }
     }
 }
@@ -49,7 +88,11 @@ impl std::fmt::Display for Fault {
         match self {
             Fault::Slip(t) => write!(f, "slip:{t}"),
             Fault::Missing(t) => write!(f, "missing:{t}"),
-            Fault::Moved(t) => write!(f, "moved:{t}"),
+            Fault::Moved {
+                fastener,
+                along,
+                across,
+            } => write!(f, "moved:{fastener}:{along},{across}"),
         }
     }
 }
@@ -68,9 +111,7 @@ pub struct SimConfig {
     /// Pose tolerance for "at its fixture target", mm and degrees.
     pub pose_tol_mm: f64,
     pub pose_tol_deg: f64,
-    /// How far a `moved:` fault shifts its fastener across its axis, mm.
-    pub moved_offset: f64,
-    /// Record tube poses every this many physics steps into the trace (0: only at step ends).
+    /// Record a trace frame every this many physics steps (8: 30 Hz at 240 Hz; 0: only at step ends).
     pub trace_every: u64,
     pub faults: Vec<Fault>,
 }
@@ -84,8 +125,7 @@ impl Default for SimConfig {
             weld_gap: 1.0,
             pose_tol_mm: 1.0,
             pose_tol_deg: 1.0,
-            moved_offset: 30.0,
-            trace_every: 0,
+            trace_every: 8,
             faults: Vec::new(),
         }
     }
@@ -109,10 +149,16 @@ impl SimConfig {
             .any(|f| matches!(f, Fault::Missing(t) if t == tube))
     }
 
-    pub(crate) fn moved(&self, fastener: &str) -> bool {
-        self.faults
-            .iter()
-            .any(|f| matches!(f, Fault::Moved(t) if t == fastener))
+    /// How far a `moved:` fault displaces `fastener`: along its axis and across it, mm.
+    pub(crate) fn moved(&self, fastener: &str) -> Option<(f64, f64)> {
+        self.faults.iter().find_map(|f| match f {
+            Fault::Moved {
+                fastener: n,
+                along,
+                across,
+            } if n == fastener => Some((*along, *across)),
+            Fault::Slip(_) | Fault::Missing(_) | Fault::Moved { .. } => None,
+        })
     }
 }
 
@@ -123,7 +169,15 @@ mod tests {
     #[test]
     fn faults_parse_and_bad_ones_say_why() {
         assert_eq!(Fault::parse("slip:t1"), Ok(Fault::Slip("t1".into())));
-        assert_eq!(Fault::parse("moved:f2"), Ok(Fault::Moved("f2".into())));
+        let moved = |along, across| Fault::Moved {
+            fastener: "f2".into(),
+            along,
+            across,
+        };
+        assert_eq!(Fault::parse("moved:f2"), Ok(moved(0.0, 30.0)));
+        assert_eq!(Fault::parse("moved:f2:0.8,-2"), Ok(moved(0.8, -2.0)));
+        assert!(Fault::parse("moved:f2:1").is_err());
+        assert!(Fault::parse("moved:f2:x,1").is_err());
         let e = Fault::parse("bend:t1").unwrap_err().to_string();
         assert!(e.contains("unknown kind `bend`"), "{e}");
         assert!(Fault::parse("slip").is_err());

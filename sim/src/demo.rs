@@ -280,8 +280,8 @@ pub fn frame() -> Example {
 
 pub fn two_arms() -> Example {
     let mut b = SceneBuilder::default();
-    let west = b.robot("west", [-300.0, -450.0], 750.0);
-    let east = b.robot("east", [300.0, -450.0], 750.0);
+    let west = b.robot("west", [-300.0, -450.0], 800.0);
+    let east = b.robot("east", [300.0, -450.0], 800.0);
     let tray_w = b.container("tray_w", [-450.0, 250.0]);
     let tray_e = b.container("tray_e", [450.0, 250.0]);
     let (fw, tw) = frame_cell(

@@ -7,7 +7,8 @@ use crate::judge;
 use crate::layout::{JAW_OPEN_GAP, Layout, PlanPose};
 use crate::motion::{SLOW, Waypoint};
 use crate::report::{
-    Failure, FinalPose, GoalCheck, HoldCheck, JointFound, JointKind, Report, Sketch, Verdict,
+    Failure, FinalPose, GoalCheck, HoldCheck, JointFound, JointKind, PlaceCheck, Report, Sketch,
+    Verdict,
 };
 use nalgebra::{Isometry3, Point3, Vector3};
 use std::collections::BTreeMap;
@@ -27,6 +28,25 @@ fn yaw_tilt(p: &Isometry3<f64>) -> (f64, f64) {
 fn axis_angle(a: &Isometry3<f64>, b: &Isometry3<f64>) -> f64 {
     let (x, y) = (a.rotation * Vector3::x(), b.rotation * Vector3::x());
     x.dot(&y).abs().min(1.0).acos().to_degrees()
+}
+
+/// The tubes lifted and how far each rose, and the notes of assemblies not lifted.
+type Lifted = (Vec<(String, f64)>, Vec<String>);
+
+/// What an injected fault did, in words.
+fn fault_cause(f: &crate::config::Fault) -> String {
+    use crate::config::Fault;
+    match f {
+        Fault::Slip(t) => format!("the grip on `{t}` was made to give way"),
+        Fault::Missing(t) => format!("tube `{t}` was taken out of the cell"),
+        Fault::Moved {
+            fastener,
+            along,
+            across,
+        } => format!(
+            "fastener `{fastener}` was displaced {along} mm along its axis and {across} mm across it"
+        ),
+    }
 }
 
 impl Cell {
@@ -114,40 +134,100 @@ impl Cell {
         out
     }
 
+    /// Each tube's final pose, and for a tube the program left in a fastener, its error from
+    /// that fixture's target (where the program believes the fastener is) and whether it is
+    /// within tolerance.
     fn final_poses(&self) -> Vec<FinalPose> {
         (0..self.tubes.len())
             .filter_map(|i| {
                 let p = self.tube_pose(i)?;
                 let (yaw, tilt) = yaw_tilt(&p);
-                let r = self.tubes[i].geom.radius;
+                let g = &self.tubes[i].geom;
                 let c = p.translation.vector;
-                let seat = self.clamps.iter().find(|cl| {
-                    (c.x - cl.geom.actual_at[0]).hypot(c.y - cl.geom.actual_at[1]) < 10.0
-                });
-                let (fixture, err_mm, err_deg) = match seat {
-                    Some(cl) => {
-                        let mut g = cl.geom.clone();
-                        g.at = g.actual_at;
-                        let t = crate::cell::plan_iso(&Layout::seat_pose(&g, r));
+                let place = self.rules.location(g.handle);
+                let seat = place.and_then(|h| self.layout.fastener(h));
+                let (fixture, err_mm, err_deg, ok) = match seat {
+                    Some(f) => {
+                        let t = crate::cell::plan_iso(&Layout::seat_pose(f, g.radius));
+                        let (mm, deg) = ((c - t.translation.vector).norm(), axis_angle(&p, &t));
                         (
-                            Some(cl.geom.name.clone()),
-                            Some((c - t.translation.vector).norm()),
-                            Some(axis_angle(&p, &t)),
+                            Some(f.name.clone()),
+                            Some(mm),
+                            Some(deg),
+                            Some(mm <= self.config.pose_tol_mm && deg <= self.config.pose_tol_deg),
                         )
                     }
-                    None => (None, None, None),
+                    None => (None, None, None, None),
                 };
                 Some(FinalPose {
-                    name: self.tubes[i].geom.name.clone(),
+                    name: g.name.clone(),
                     centre: c.into(),
                     yaw_deg: yaw,
                     tilt_deg: tilt,
                     fixture,
                     error_mm: err_mm,
                     error_deg: err_deg,
+                    within_tolerance: ok,
                 })
             })
             .collect()
+    }
+
+    /// `in(t, p)` goals: the program put the tube there, and it physically lies there (in a
+    /// fastener: within the pose tolerance of its target; in a tray: on the tray's plate).
+    fn place_checks(&self, poses: &[FinalPose]) -> Vec<PlaceCheck> {
+        let mut out = Vec::new();
+        for g in &self.spec.goals {
+            let ("in", [t, p]) = (g.pred.as_str(), g.args.as_slice()) else {
+                continue;
+            };
+            let (tn, pn) = (
+                self.spec.name(*t).to_string(),
+                self.spec.name(*p).to_string(),
+            );
+            let said = self.rules.location(*t) == Some(*p);
+            let pose = poses.iter().find(|f| f.name == tn);
+            let (verified, note) = if !said {
+                (false, format!("the program leaves `{tn}` elsewhere"))
+            } else if let Some(f) = self.layout.fastener(*p) {
+                match pose.and_then(|x| x.within_tolerance) {
+                    Some(true) => (true, String::new()),
+                    _ => (
+                        false,
+                        format!("`{tn}` is not at `{}`'s target within tolerance", f.name),
+                    ),
+                }
+            } else if let Some(c) = self.layout.container(*p) {
+                let on_tray = self.tube_pose_index(*t).is_some_and(|i| {
+                    let r = self.tubes[i].geom.radius;
+                    (0..=c.slots.len()).any(|k| {
+                        let s = self.layout.slot_pose(c, k, r);
+                        self.tube_pose(i).is_some_and(|q| {
+                            let d = q.translation.vector;
+                            (d.x - s.centre[0]).hypot(d.y - s.centre[1]) < c.pitch / 2.0
+                                && (d.z - s.centre[2]).abs() < 2.0
+                        })
+                    })
+                });
+                if on_tray {
+                    (true, String::new())
+                } else {
+                    (false, format!("`{tn}` does not lie in `{pn}`"))
+                }
+            } else {
+                (said, String::new())
+            };
+            out.push(PlaceCheck {
+                goal: format!("in({tn}, {pn})"),
+                verified,
+                note,
+            });
+        }
+        out
+    }
+
+    fn tube_pose_index(&self, h: stdlib::Handle) -> Option<usize> {
+        self.tube_index(h)
     }
 
     fn open_all_clamps(&mut self) -> Result<(), String> {
@@ -166,8 +246,113 @@ impl Cell {
         Ok(())
     }
 
-    /// Lift each welded assembly by its first tube; every tube of it must rise with it.
-    fn lift_test(&mut self) -> Result<Vec<(String, f64)>, String> {
+    /// A grasp for the lift test: an arm, a tube of the assembly and a point along it where
+    /// the open fingers touch nothing else and the arm reaches.
+    fn lift_point(&self, members: &[usize]) -> Option<(usize, usize, PlanPose)> {
+        for &m in members {
+            let p = self.tube_pose(m)?;
+            let (yaw, _) = yaw_tilt(&p);
+            let g = &self.tubes[m].geom;
+            let room = g.length / 2.0 - crate::cell::FINGER_WIDTH / 2.0 - 5.0;
+            let axis = p.rotation * Vector3::x();
+            for u in crate::ops::GRIP_OFFSETS.iter().filter(|u| u.abs() <= room) {
+                let c = p.translation.vector + axis * *u;
+                let here = PlanPose {
+                    centre: [c.x, c.y, c.z],
+                    yaw: yaw.to_radians(),
+                };
+                let tool = nalgebra::Isometry3::from_parts(
+                    nalgebra::Translation3::from(c),
+                    nalgebra::UnitQuaternion::from_rotation_matrix(&crate::kinematics::tool_down(
+                        here.yaw,
+                    )),
+                );
+                if !self.fingers_clear(m, &tool, g.radius + FINGER_OPEN_GAP) {
+                    continue;
+                }
+                let place = "the lift test";
+                let wp = |z: f64| Waypoint {
+                    at: Point3::new(c.x, c.y, z),
+                    yaw: here.yaw,
+                };
+                if let Some(arm) = (0..self.arms.len()).find(|&a| {
+                    self.check_path(
+                        a,
+                        &[
+                            (wp(crate::ops::TRAVEL_Z), place),
+                            (wp(c.z), place),
+                            (wp(c.z + LIFT_MM), place),
+                        ],
+                    )
+                    .is_ok()
+                }) {
+                    return Some((arm, m, here));
+                }
+            }
+        }
+        None
+    }
+
+    /// Move every arm but `arm` back to its home pose (up and out of the way of the lift).
+    fn park_others(&mut self, arm: usize) -> Result<(), String> {
+        let centre = {
+            let (lo, hi) = self.layout.table_extent();
+            [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0]
+        };
+        for a in 0..self.arms.len() {
+            if a == arm {
+                continue;
+            }
+            // Straight out from its base, away from the assembly it might reach over.
+            let base = self.arms[a].geom.base;
+            let (dx, dy) = (base[0] - centre[0], base[1] - centre[1]);
+            let d = dx.hypot(dy).max(1.0);
+            let r = 0.55 * self.arms[a].geom.reach;
+            // A quarter turn from home, to the side facing away from the table centre.
+            let h = self.arms[a].home_yaw;
+            let side = |az: f64| az.cos() * dx / d + az.sin() * dy / d;
+            let (left, right) = (
+                h + std::f64::consts::FRAC_PI_2,
+                h - std::f64::consts::FRAC_PI_2,
+            );
+            let az = if side(left) >= side(right) {
+                left
+            } else {
+                right
+            };
+            let park = Point3::new(base[0] + r * az.cos(), base[1] + r * az.sin(), 200.0);
+            let p = self.tool_pose(a).translation.vector;
+            let up = Waypoint {
+                at: Point3::new(p.x, p.y, crate::ops::TRAVEL_Z.max(p.z)),
+                yaw: self.arms[a].yaw,
+            };
+            self.move_tool(a, up, SLOW, "its parking place")?;
+            // Swing there along an arc at the parking radius (a chord would fold the arm).
+            let az0 = (p.y - base[1]).atan2(p.x - base[0]);
+            let az1 = (park.y - base[1]).atan2(park.x - base[0]);
+            let mut turn = az1 - az0;
+            while turn > std::f64::consts::PI {
+                turn -= 2.0 * std::f64::consts::PI;
+            }
+            while turn < -std::f64::consts::PI {
+                turn += 2.0 * std::f64::consts::PI;
+            }
+            let n = (turn.abs() / 15f64.to_radians()).ceil().max(1.0) as usize;
+            for k in 0..=n {
+                let az = az0 + turn * k as f64 / n as f64;
+                let wp = Waypoint {
+                    at: Point3::new(base[0] + r * az.cos(), base[1] + r * az.sin(), park.z),
+                    yaw: self.arms[a].yaw,
+                };
+                self.move_tool(a, wp, crate::motion::FAST, "its parking place")?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Lift each welded assembly by a free grasp on one of its tubes; every tube of it must
+    /// rise with it. An assembly with no free grasp is not lifted: a note, not a failure.
+    fn lift_test(&mut self) -> Result<Lifted, String> {
         let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
         for i in 0..self.tubes.len() {
             let g = self.weld_group(i);
@@ -176,32 +361,23 @@ impl Cell {
             }
         }
         let mut lifted = Vec::new();
-        for (first, members) in groups {
-            let Some(p) = self.tube_pose(first) else {
+        let mut notes = Vec::new();
+        for (_, members) in groups {
+            let Some((arm, first, here)) = self.lift_point(&members) else {
+                let names: Vec<&str> = members
+                    .iter()
+                    .map(|&m| self.tubes[m].geom.name.as_str())
+                    .collect();
+                notes.push(format!(
+                    "no free grasp to lift the assembly of {}: its welds were not load-tested",
+                    names.join(", ")
+                ));
                 continue;
             };
-            let (yaw, _) = yaw_tilt(&p);
-            let c = p.translation.vector;
-            let here = PlanPose {
-                centre: [c.x, c.y, c.z],
-                yaw: yaw.to_radians(),
-            };
+            self.park_others(arm)?;
+            let c = Vector3::from(here.centre);
             let name = self.tubes[first].geom.name.clone();
             let place = format!("tube `{name}` for the lift test");
-            let Some(arm) = (0..self.arms.len()).find(|&a| {
-                self.check_reach(
-                    a,
-                    Waypoint {
-                        at: Point3::from(c),
-                        yaw: here.yaw,
-                    },
-                    &place,
-                    None,
-                )
-                .is_ok()
-            }) else {
-                continue;
-            };
             let before: Vec<f64> = members
                 .iter()
                 .map(|&m| self.tube_pose(m).map_or(0.0, |p| p.translation.vector.z))
@@ -235,7 +411,7 @@ impl Cell {
             )?;
             self.lift_release(arm, first)?;
         }
-        Ok(lifted)
+        Ok((lifted, notes))
     }
 
     fn lift_grasp(
@@ -314,7 +490,10 @@ impl Cell {
             return Err((check, note));
         }
         match self.lift_test() {
-            Ok(l) => check.lifted = l,
+            Ok((l, notes)) => {
+                check.lifted = l;
+                check.note = notes.join("; ");
+            }
             Err(e) => return Err((check, e)),
         }
         check.held = true;
@@ -362,8 +541,9 @@ impl Cell {
         let joints = self.joints_found();
         let goals = self.goal_checks(&joints);
         let final_poses = self.final_poses();
+        let places = self.place_checks(&final_poses);
         let mut hold = None;
-        if self.failure.is_none() && !self.welds.is_empty() {
+        if self.failure.is_none() && !self.poisoned && !self.welds.is_empty() {
             match self.hold_check() {
                 Ok(h) => hold = Some(h),
                 Err((mut h, reason)) => {
@@ -374,14 +554,25 @@ impl Cell {
                         command: "hold check".into(),
                         time: self.time,
                         reason,
+                        robot: None,
                     });
                 }
             }
         }
         self.record_trace();
+        if let Some(f) = &mut self.failure
+            && !self.config.faults.is_empty()
+        {
+            let causes: Vec<String> = self.config.faults.iter().map(fault_cause).collect();
+            f.reason = format!("{} [injected fault: {}]", f.reason, causes.join("; "));
+        }
+        let poses_ok = final_poses
+            .iter()
+            .all(|p| p.within_tolerance != Some(false));
         let verdict = if self.failure.is_some() {
             Verdict::ExecutionFailed
-        } else if goals.iter().all(|g| g.verified) {
+        } else if goals.iter().all(|g| g.verified) && places.iter().all(|p| p.verified) && poses_ok
+        {
             Verdict::AllVerified
         } else {
             Verdict::GoalsUnmet
@@ -390,6 +581,7 @@ impl Cell {
             verdict,
             failure: self.failure.clone(),
             goals,
+            places,
             joints,
             welds: self.welds.clone(),
             hold,
@@ -403,7 +595,7 @@ impl Cell {
             sketch: self.sketch(),
             script_error: None,
             script_line: None,
-            trace: std::mem::take(&mut self.trace),
+            trace: self.trace.clone(),
         };
         report.round_for_output();
         report

@@ -30,13 +30,13 @@ pub type Joints = [f64; 6];
 const SIZING_TCP_HEIGHT: f64 = 20.0;
 
 impl ArmDims {
-    /// An arm whose tool point reaches `reach` mm horizontally at working height with its
-    /// elbow still bent (the links are 8% longer than the stretched-out need).
+    /// An arm whose tool point reaches exactly `reach` mm horizontally at working height, the
+    /// arm stretched out (no farther: the declared reach is the arm's real reach).
     pub fn for_reach(base: [f64; 2], reach: f64) -> ArmDims {
         let shoulder_height = 350.0;
         let tool = 160.0;
         let drop = shoulder_height - (SIZING_TCP_HEIGHT + tool);
-        let need = (reach * reach + drop * drop).sqrt() * 1.08;
+        let need = (reach * reach + drop * drop).sqrt();
         ArmDims {
             base,
             reach,
@@ -47,6 +47,68 @@ impl ArmDims {
         }
     }
 }
+
+/// Joint ranges, degrees, in this model's angles. The defaults are a KUKA KR 6 R900 sixx's
+/// (KUKA data sheet: A1 ±170°, A2 −190°..+45°, A3 −120°..+156°, A5 ±120°; payload 6 kg,
+/// reach 901 mm), mapped to this chain: base yaw ±170° from the direction the arm faces at
+/// home; shoulder elevation −45°..190° (A2 negated: 0 is the upper arm level); elbow bend
+/// −120°..156° (0 straight); wrist pitch ±120°. The roll axes (A4 ±185°, A6 ±350°) are not
+/// limited here: a tube gripper is symmetric and the model picks the nearest roll.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimits {
+    pub yaw_deg: f64,
+    pub shoulder_deg: (f64, f64),
+    pub elbow_deg: (f64, f64),
+    pub wrist_deg: f64,
+}
+
+impl Default for JointLimits {
+    fn default() -> JointLimits {
+        JointLimits {
+            yaw_deg: 170.0,
+            shoulder_deg: (-45.0, 190.0),
+            elbow_deg: (-120.0, 156.0),
+            wrist_deg: 120.0,
+        }
+    }
+}
+
+impl JointLimits {
+    /// Which joint leaves its range in `q` (base yaw measured from `home_yaw`), if any.
+    pub fn check(&self, q: &Joints, home_yaw: f64) -> Result<(), String> {
+        let deg = |a: f64| a.to_degrees();
+        let yaw = deg(wrap(q[0] - home_yaw));
+        if yaw.abs() > self.yaw_deg {
+            return Err(format!(
+                "its base would turn {yaw:.0}° from home, beyond ±{:.0}° (A1)",
+                self.yaw_deg
+            ));
+        }
+        let (s, e, w) = (deg(q[1]), deg(q[2]), deg(q[4]));
+        if s < self.shoulder_deg.0 || s > self.shoulder_deg.1 {
+            return Err(format!(
+                "its shoulder would stand at {s:.0}°, outside {:.0}°..{:.0}° (A2)",
+                self.shoulder_deg.0, self.shoulder_deg.1
+            ));
+        }
+        if e < self.elbow_deg.0 || e > self.elbow_deg.1 {
+            return Err(format!(
+                "its elbow would bend {e:.0}°, outside {:.0}°..{:.0}° (A3)",
+                self.elbow_deg.0, self.elbow_deg.1
+            ));
+        }
+        if w.abs() > self.wrist_deg {
+            return Err(format!(
+                "its wrist would pitch {w:.0}°, beyond ±{:.0}° (A5)",
+                self.wrist_deg
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The default payload, kg (KUKA KR 6 R900 sixx's rated payload).
+pub const DEFAULT_PAYLOAD_KG: f64 = 6.0;
 
 /// Every link frame of one arm configuration (world frame, table top at z = 0).
 #[derive(Clone, Debug)]
@@ -151,7 +213,8 @@ pub fn inverse(
     let dist2 = radial * radial + s * s;
     let (l1, l2) = (d.upper, d.fore);
     let cos_phi = (dist2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
-    if cos_phi > 1.0 {
+    // At exactly the declared reach the arm is stretched: allow rounding, not more.
+    if cos_phi > 1.0 + 1e-9 {
         return Err(IkFailure::TooFar {
             needed: dist2.sqrt(),
             available: l1 + l2,
@@ -160,7 +223,7 @@ pub fn inverse(
     if cos_phi < -0.95 {
         return Err(IkFailure::TooClose);
     }
-    let phi = cos_phi.acos();
+    let phi = cos_phi.min(1.0).acos();
     let alpha = s.atan2(radial) + (l2 * phi.sin()).atan2(l1 + l2 * phi.cos());
     let q2 = alpha;
     let q3 = phi;

@@ -27,6 +27,8 @@ pub const PAD_HALF: f64 = 15.0;
 pub const JAW_THICK: f64 = 8.0;
 /// Extra clearance of each jaw from a tube's side when open, mm.
 pub const JAW_OPEN_GAP: f64 = 12.0;
+/// The longest tube the cell takes, mm.
+pub const MAX_TUBE_LENGTH: f64 = 2000.0;
 /// Free space between neighbouring tubes in a tray, mm.
 pub const TRAY_GAP: f64 = 22.0;
 
@@ -36,6 +38,8 @@ pub struct RobotGeom {
     pub name: String,
     pub base: [f64; 2],
     pub reach: f64,
+    /// The heaviest tube it may carry, kg.
+    pub payload: f64,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -69,6 +73,8 @@ pub struct TubeGeom {
     pub name: String,
     pub length: f64,
     pub radius: f64,
+    /// From the geometry (a tube of `wall` thickness) and the material's density, kg.
+    pub mass: f64,
     /// False under a `missing:` fault: the tube is not in the cell.
     pub present: bool,
     pub start: Start,
@@ -96,6 +102,32 @@ pub struct Layout {
     pub tubes: Vec<TubeGeom>,
 }
 
+/// An optional attribute: its single number in range, or `default`.
+fn optional(
+    spec: &SceneSpec,
+    i: usize,
+    attr: &str,
+    default: f64,
+    what: &str,
+    problems: &mut Vec<String>,
+) -> f64 {
+    if spec.objects[i].attr(attr).is_none() {
+        return default;
+    }
+    need(spec, i, attr, 1, what, problems).map_or(default, |v| v[0])
+}
+
+/// Steel, kg/m³; a tube's wall when none is given, mm.
+pub const STEEL_DENSITY: f64 = 7850.0;
+pub const DEFAULT_WALL: f64 = 2.0;
+
+/// The mass of a tube, kg: its wall's cross-section times its length times the density.
+pub fn tube_mass(length: f64, radius: f64, wall: f64, density: f64) -> f64 {
+    let inner = (radius - wall).max(0.0);
+    let area = std::f64::consts::PI * (radius * radius - inner * inner);
+    area * length * density * 1e-9
+}
+
 fn need<'a>(
     spec: &'a SceneSpec,
     i: usize,
@@ -105,8 +137,23 @@ fn need<'a>(
     problems: &mut Vec<String>,
 ) -> Option<&'a [f64]> {
     let o = &spec.objects[i];
+    let range = stdlib::prelude::attr_range(o.kind, attr);
     match o.attr(attr) {
-        Some(v) if v.len() == len && v.iter().all(|x| x.is_finite()) => Some(v),
+        Some(v)
+            if v.len() == len
+                && v.iter().all(|x| x.is_finite())
+                && range.is_none_or(|(lo, hi, _)| v.iter().all(|x| (lo..=hi).contains(x))) =>
+        {
+            Some(v)
+        }
+        Some(v) if v.len() == len => {
+            let (lo, hi, unit) = range.unwrap_or((f64::MIN, f64::MAX, ""));
+            problems.push(format!(
+                "{} `{}`: attribute `{attr}` is {v:?}, outside {lo}..{hi} {unit}",
+                o.type_name, o.name
+            ));
+            None
+        }
         Some(v) => {
             problems.push(format!(
                 "{} `{}`: attribute `{attr}` must be {what}, found {} number(s)",
@@ -142,15 +189,21 @@ impl Layout {
                 Kind::Robot => {
                     let base = need(spec, i, "base", 2, "[x, y]", &mut problems);
                     let reach = need(spec, i, "reach", 1, "mm", &mut problems);
+                    let payload = optional(
+                        spec,
+                        i,
+                        "payload",
+                        crate::kinematics::DEFAULT_PAYLOAD_KG,
+                        "kg",
+                        &mut problems,
+                    );
                     if let (Some(b), Some(r)) = (base, reach) {
-                        if r[0] <= 0.0 {
-                            problems.push(format!("robot `{}`: reach must be positive", o.name));
-                        }
                         layout.robots.push(RobotGeom {
                             handle,
                             name: o.name.clone(),
                             base: [b[0], b[1]],
                             reach: r[0],
+                            payload,
                         });
                     }
                 }
@@ -172,16 +225,15 @@ impl Layout {
                     let angle = need(spec, i, "angle", 1, "degrees", &mut problems);
                     if let (Some(at), Some(angle)) = (at, angle) {
                         let a = angle[0].to_radians();
-                        let shift = if config.moved(&o.name) {
-                            config.moved_offset
-                        } else {
-                            0.0
-                        };
+                        let (along, across) = config.moved(&o.name).unwrap_or((0.0, 0.0));
                         layout.fasteners.push(FastenerGeom {
                             handle,
                             name: o.name.clone(),
                             at: [at[0], at[1]],
-                            actual_at: [at[0] - shift * a.sin(), at[1] + shift * a.cos()],
+                            actual_at: [
+                                at[0] + along * a.cos() - across * a.sin(),
+                                at[1] + along * a.sin() + across * a.cos(),
+                            ],
                             angle_deg: angle[0],
                         });
                     }
@@ -189,12 +241,28 @@ impl Layout {
                 Kind::Tube => {
                     let length = need(spec, i, "length", 1, "mm", &mut problems);
                     let diameter = need(spec, i, "diameter", 1, "mm", &mut problems);
+                    let wall = optional(spec, i, "wall", DEFAULT_WALL, "mm", &mut problems);
+                    let density =
+                        optional(spec, i, "density", STEEL_DENSITY, "kg/m³", &mut problems);
                     if let (Some(l), Some(d)) = (length, diameter) {
                         let min = 2.0 * (PAD_OFFSET + PAD_HALF) + 10.0;
                         if d[0] < 16.0 || d[0] > 80.0 {
                             problems.push(format!(
                                 "tube `{}`: diameter {} mm is outside 16..80 mm, what the gripper and clamps take",
                                 o.name, d[0]
+                            ));
+                        }
+                        if l[0] > MAX_TUBE_LENGTH {
+                            problems.push(format!(
+                                "tube `{}`: length {} mm is longer than {MAX_TUBE_LENGTH} mm, the longest tube this cell's clamps and table take",
+                                o.name, l[0]
+                            ));
+                        }
+                        if wall > d[0] / 2.0 {
+                            problems.push(format!(
+                                "tube `{}`: wall {wall} mm is thicker than its radius {} mm",
+                                o.name,
+                                d[0] / 2.0
                             ));
                         }
                         if l[0] < min {
@@ -208,6 +276,7 @@ impl Layout {
                             name: o.name.clone(),
                             length: l[0],
                             radius: d[0] / 2.0,
+                            mass: tube_mass(l[0], d[0] / 2.0, wall, density),
                             present: !config.missing(&o.name),
                             start: Start::Fastener(handle),
                         });
@@ -336,12 +405,12 @@ impl Layout {
                 .map(|o| o.kind);
             let ok = match fault {
                 Fault::Slip(_) | Fault::Missing(_) => kind == Some(Kind::Tube),
-                Fault::Moved(_) => kind == Some(Kind::Fastener),
+                Fault::Moved { .. } => kind == Some(Kind::Fastener),
             };
             if !ok {
                 let want = match fault {
                     Fault::Slip(_) | Fault::Missing(_) => "tube",
-                    Fault::Moved(_) => "fastener",
+                    Fault::Moved { .. } => "fastener",
                 };
                 problems.push(format!(
                     "fault `{fault}`: there is no {want} named `{name}`"

@@ -3,6 +3,7 @@
 //! It never names `lang` or `planner`: the `stdlib::SceneSpec` is all it sees of a problem.
 
 pub mod cell;
+mod commands;
 pub mod config;
 pub mod demo;
 pub mod error;
@@ -16,7 +17,10 @@ pub mod physics;
 pub mod report;
 mod robot;
 mod script;
+mod setup;
 mod svg;
+pub mod trace;
+mod tracks;
 
 pub use cell::Cell;
 pub use config::{Fault, SimConfig};

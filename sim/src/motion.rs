@@ -5,7 +5,7 @@
 use crate::cell::{Cell, FINGER_OPEN_GAP};
 use crate::kinematics::{self, IkFailure};
 use crate::physics::{Part, from_pose};
-use crate::report::{TraceFrame, TracePose};
+use crate::tracks::{Goal, Micro};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;
 
@@ -21,10 +21,6 @@ const SLIP_LIMIT: f64 = 2.0;
 pub struct Waypoint {
     pub at: Point3<f64>,
     pub yaw: f64,
-}
-
-fn smooth(s: f64) -> f64 {
-    s * s * (3.0 - 2.0 * s)
 }
 
 /// The yaw equal to `yaw` modulo half a turn that lies nearest `near` (grippers are symmetric).
@@ -63,12 +59,20 @@ impl Cell {
                     .get(i as usize)
                     .map_or("?".into(), |c| c.geom.name.clone())
             ),
-            Part::Tube(i) => format!(
-                "tube `{}`",
-                self.tubes
-                    .get(i as usize)
-                    .map_or("?".into(), |t| t.geom.name.clone())
-            ),
+            Part::Tube(i) => {
+                let holder = self
+                    .arms
+                    .iter()
+                    .find(|a| a.grasp.as_ref().is_some_and(|g| g.tube == i as usize))
+                    .map(|a| format!(" (held by `{}`)", a.geom.name))
+                    .unwrap_or_default();
+                format!(
+                    "tube `{}`{holder}",
+                    self.tubes
+                        .get(i as usize)
+                        .map_or("?".into(), |t| t.geom.name.clone())
+                )
+            }
             Part::Link(r, l) => {
                 let link = ["turret", "upper arm", "forearm", "wrist", "tool"][l.min(4) as usize];
                 format!(
@@ -102,33 +106,35 @@ impl Cell {
         if self.config.trace_every > 0 && self.steps.is_multiple_of(self.config.trace_every) {
             self.record_trace();
         }
+
         self.watch()
     }
 
     pub(crate) fn record_trace(&mut self) {
-        let tubes = (0..self.tubes.len())
-            .filter_map(|i| {
-                let p = self.tube_pose(i)?;
-                let q = p.rotation.quaternion();
-                Some(TracePose {
-                    name: self.tubes[i].geom.name.clone(),
-                    centre: p.translation.vector.into(),
-                    rotation: [q.i, q.j, q.k, q.w],
-                })
-            })
+        let joints = self
+            .arms
+            .iter()
+            .map(|a| a.joints.map(|q| ((q * 1e5).round() / 1e5) as f32))
             .collect();
-        let arms = self.arms.iter().map(|a| a.joints).collect();
-        self.trace.push(TraceFrame {
-            time: self.time,
-            step: self.step,
-            tubes,
-            arms,
-        });
+        let fingers = self
+            .arms
+            .iter()
+            .map(|a| ((a.finger_gap * 100.0).round() / 100.0) as f32)
+            .collect();
+        self.trace
+            .frame(&self.phys, self.time, self.step, joints, fingers);
     }
 
     /// The watchdog: penetration, arm collisions, fingers knocking parts, held tubes slipping.
     fn watch(&mut self) -> Result<(), String> {
         for t in self.phys.touches(0.3, self.config.max_penetration) {
+            let arm_part = |p: Part| matches!(p, Part::Link(..) | Part::Finger(..));
+            if arm_part(t.a) && arm_part(t.b) {
+                match self.arm_contact(t.a, t.b) {
+                    Some(e) => return Err(e),
+                    None => continue,
+                }
+            }
             if t.dist < -self.config.max_penetration {
                 return Err(format!(
                     "{} and {} interpenetrate by {:.1} mm (more than {:.1} mm)",
@@ -140,27 +146,30 @@ impl Cell {
             }
             for (me, other) in [(t.a, t.b), (t.b, t.a)] {
                 match (me, other) {
-                    (Part::Link(..), _) => {
+                    (Part::Link(..) | Part::Finger(..), Part::Link(..) | Part::Finger(..)) => {}
+                    (Part::Link(r, _), _) => {
+                        self.blame = Some(r as usize);
                         return Err(format!(
                             "collision: {} hit {}",
                             self.name_of_part(me),
                             self.name_of_part(other)
                         ));
                     }
-                    (Part::Finger(r, _), Part::Tube(ti)) => {
-                        let arm = &self.arms[r as usize];
-                        if arm.target_tube != Some(ti as usize) {
-                            return Err(format!(
-                                "collision: {} knocked {}",
-                                self.name_of_part(me),
-                                self.name_of_part(other)
-                            ));
-                        }
+                    (Part::Finger(r, _), Part::Tube(ti))
+                        if self.arms[r as usize].target_tube != Some(ti as usize) =>
+                    {
+                        self.blame = Some(r as usize);
+                        return Err(format!(
+                            "collision: {} knocked {}",
+                            self.name_of_part(me),
+                            self.name_of_part(other)
+                        ));
                     }
                     (
-                        Part::Finger(..),
+                        Part::Finger(r, _),
                         Part::Table | Part::Tray(_) | Part::Pad(_) | Part::Jaw(_),
                     ) => {
+                        self.blame = Some(r as usize);
                         return Err(format!(
                             "collision: {} hit {}",
                             self.name_of_part(me),
@@ -212,28 +221,96 @@ impl Cell {
         Ok(())
     }
 
-    /// Check that the arm can stand at `wp`: the place's declared point (`declared`, else the
-    /// waypoint) within its declared reach, and the waypoint solvable by IK.
+    /// Two arm parts touching: a failure unless they are adjacent links of one arm (the
+    /// turret and upper arm, …, the tool and its fingers), which always touch at their joint.
+    fn arm_contact(&mut self, a: Part, b: Part) -> Option<String> {
+        let slot = |p: Part| match p {
+            Part::Link(r, l) => Some((r, l)),
+            Part::Finger(r, _) => Some((r, 5)),
+            Part::Table | Part::Tray(_) | Part::Pad(_) | Part::Jaw(_) | Part::Tube(_) => None,
+        };
+        let ((ra, la), (rb, lb)) = (slot(a)?, slot(b)?);
+        if ra == rb && (la.abs_diff(lb) <= 1 || (la == 5 && lb == 5)) {
+            return None;
+        }
+        self.blame = Some(ra as usize);
+        Some(if ra == rb {
+            format!(
+                "self-collision: {} hit {}",
+                self.name_of_part(a),
+                self.name_of_part(b)
+            )
+        } else {
+            format!(
+                "collision between two arms: {} hit {}",
+                self.name_of_part(a),
+                self.name_of_part(b)
+            )
+        })
+    }
+
+    /// Joint angles for a tool pose: closed-form IK, then the arm's joint limits.
+    pub(crate) fn solve(
+        &self,
+        arm: usize,
+        at: Point3<f64>,
+        r: &nalgebra::Rotation3<f64>,
+        place: &str,
+    ) -> Result<kinematics::Joints, String> {
+        let a = &self.arms[arm];
+        let q = kinematics::inverse(&a.dims, at, r, &a.joints)
+            .map_err(|e| ik_message(&a.geom.name, place, &e))?;
+        a.limits
+            .check(&q, a.home_yaw)
+            .map_err(|e| format!("joint limit: `{}` cannot reach {place}: {e}", a.geom.name))?;
+        Ok(q)
+    }
+
+    /// Check that the arm can stand at `wp`: the tool point itself within the declared reach
+    /// (horizontally from the base axis), and the pose solvable within the joint limits.
     pub fn check_reach(
         &self,
         arm: usize,
         wp: Waypoint,
         place: &str,
-        declared: Option<[f64; 2]>,
+        _declared: Option<[f64; 2]>,
     ) -> Result<(), String> {
         let a = &self.arms[arm];
-        let at = declared.unwrap_or([wp.at.x, wp.at.y]);
-        let d = (at[0] - a.geom.base[0]).hypot(at[1] - a.geom.base[1]);
+        let d = (wp.at.x - a.geom.base[0]).hypot(wp.at.y - a.geom.base[1]);
         if d > a.geom.reach + 1e-6 {
             return Err(format!(
-                "unreachable: {place} at ({:.1}, {:.1}) is {d:.0} mm from `{}`'s base, beyond its reach of {:.0} mm",
-                at[0], at[1], a.geom.name, a.geom.reach
+                "unreachable: {place}: the tool point ({:.1}, {:.1}) is {d:.0} mm from `{}`'s base, beyond its reach of {:.0} mm",
+                wp.at.x, wp.at.y, a.geom.name, a.geom.reach
             ));
         }
         let r = kinematics::tool_down(nearest_half_turn(wp.yaw, a.yaw));
-        kinematics::inverse(&a.dims, wp.at, &r, &a.joints)
-            .map(|_| ())
-            .map_err(|e| ik_message(&a.geom.name, place, &e))
+        self.solve(arm, wp.at, &r, place).map(|_| ())
+    }
+
+    /// Check a whole tool path before moving: every corner and points along each straight line
+    /// between them (every 25 mm), from where the tool is now.
+    pub(crate) fn check_path(&self, arm: usize, path: &[(Waypoint, &str)]) -> Result<(), String> {
+        let mut from = {
+            let p = self.tool_pose(arm).translation.vector;
+            Waypoint {
+                at: Point3::from(p),
+                yaw: self.arms[arm].yaw,
+            }
+        };
+        for (wp, place) in path {
+            let len = (wp.at - from.at).norm();
+            let n = (len / 25.0).ceil().max(1.0) as usize;
+            for k in 1..=n {
+                let s = k as f64 / n as f64;
+                let p = Waypoint {
+                    at: from.at + (wp.at - from.at) * s,
+                    yaw: wp.yaw,
+                };
+                self.check_reach(arm, p, place, None)?;
+            }
+            from = *wp;
+        }
+        Ok(())
     }
 
     /// Move the tool in a straight line to `wp`, re-solving IK every tick.
@@ -244,34 +321,16 @@ impl Cell {
         speed: f64,
         place: &str,
     ) -> Result<(), String> {
-        let start = self.tool_pose(arm).translation.vector;
-        let yaw0 = self.arms[arm].yaw;
-        let yaw1 = nearest_half_turn(wp.yaw, yaw0);
-        let dist = (wp.at.coords - start).norm();
-        let dur = (dist / speed).max((yaw1 - yaw0).abs() / TURN).max(0.05);
-        let n = (dur / self.config.dt).ceil().max(1.0) as u64;
-        let slip_at = n * 2 / 5;
-        for i in 1..=n {
-            let s = smooth(i as f64 / n as f64);
-            let p = start + (wp.at.coords - start) * s;
-            let yaw = yaw0 + (yaw1 - yaw0) * s;
-            let a = &self.arms[arm];
-            let r = kinematics::tool_down(yaw);
-            let q = kinematics::inverse(&a.dims, Point3::from(p), &r, &a.joints)
-                .map_err(|e| ik_message(&a.geom.name, place, &e))?;
-            let a = &mut self.arms[arm];
-            a.joints = q;
-            a.yaw = yaw;
-            if i == slip_at {
-                self.maybe_slip(arm);
-            }
-            self.tick()?;
-        }
-        Ok(())
+        self.run_micros(vec![Micro::Tool {
+            arm,
+            goal: Goal::To(wp),
+            speed,
+            place: place.to_string(),
+        }])
     }
 
     /// Under a `slip:` fault, the grip on that tube gives way (the joint is gone; the fingers stay).
-    fn maybe_slip(&mut self, arm: usize) {
+    pub(crate) fn maybe_slip(&mut self, arm: usize) {
         let Some(g) = &self.arms[arm].grasp else {
             return;
         };
@@ -289,13 +348,7 @@ impl Cell {
 
     /// Open or close the fingers to `gap` (inner face from the tool's centre plane).
     pub fn move_fingers(&mut self, arm: usize, gap: f64) -> Result<(), String> {
-        let g0 = self.arms[arm].finger_gap;
-        let n = (((gap - g0).abs() / 80.0) / self.config.dt).ceil().max(1.0) as u64;
-        for i in 1..=n {
-            self.arms[arm].finger_gap = g0 + (gap - g0) * (i as f64 / n as f64);
-            self.tick()?;
-        }
-        Ok(())
+        self.run_micros(vec![Micro::Fingers { arm, gap }])
     }
 
     pub fn finger_open_gap(&self, radius: f64) -> f64 {
@@ -304,30 +357,46 @@ impl Cell {
 
     /// Move a clamp's jaws to `gap` from its axis.
     pub fn move_jaws(&mut self, clamp: usize, gap: f64) -> Result<(), String> {
-        let g0 = self.clamps[clamp].gap;
-        let n = (((gap - g0).abs() / 60.0) / self.config.dt).ceil().max(1.0) as u64;
-        for i in 1..=n {
-            self.clamps[clamp].gap = g0 + (gap - g0) * (i as f64 / n as f64);
-            self.tick()?;
-        }
-        Ok(())
+        self.run_micros(vec![Micro::Jaws { clamp, gap }])
     }
 
     pub fn wait(&mut self, seconds: f64) -> Result<(), String> {
-        let n = (seconds / self.config.dt).ceil() as u64;
-        for _ in 0..n {
-            self.tick()?;
-        }
-        Ok(())
+        self.run_micros(vec![Micro::Wait { seconds }])
     }
 
     pub(crate) fn event(&mut self, what: String) {
+        let kind = event_kind(&what);
+        self.trace.events.push(crate::trace::TraceEvent {
+            t: (self.time * 1e6).round() / 1e6,
+            step: self.step.map(|s| s + 1),
+            kind,
+            what: what.clone(),
+        });
         self.events.push(crate::report::Event {
             time: self.time,
             step: self.step,
             command: self.command.clone(),
             what,
         });
+    }
+}
+
+/// The trace's event kind of an event text.
+fn event_kind(what: &str) -> &'static str {
+    if what.starts_with("log") {
+        "log"
+    } else if what.starts_with("fault") {
+        "fault"
+    } else if what.contains(" grasped ") {
+        "grasp"
+    } else if what.contains(" released ") {
+        "release"
+    } else if what.starts_with("welded") {
+        "weld"
+    } else if what.starts_with("failure") {
+        "failure"
+    } else {
+        "note"
     }
 }
 

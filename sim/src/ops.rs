@@ -1,16 +1,16 @@
-//! The generic robot functions done physically: pick and place with approach, grasp, lift,
-//! transfer, lower, release and retreat waypoints; clamp open/close; weld (only where two tubes
-//! touch; welded tubes become one rigid body); offsets along the table axes.
+//! The pieces the robot commands are made of: where the program believes a tube lies, grip
+//! points clear of other tubes, the grasp (only on contact) and release, the seating check
+//! after a placement, tube segments, and welded tubes joined into one rigid tree.
 
 use crate::cell::{
     Cell, FINGER_LEN, FINGER_OPEN_GAP, FINGER_THICK, FINGER_TIP, FINGER_WIDTH, Grasp, plan_iso,
 };
-use crate::judge::{self, Segment};
+use crate::judge::Segment;
 use crate::kinematics;
-use crate::layout::{JAW_OPEN_GAP, Layout, PlanPose, Start};
+use crate::layout::{Layout, PlanPose, Start};
 use crate::motion::{FAST, SLOW, Waypoint, nearest_half_turn};
 use crate::physics::{from_pose, to_pose};
-use crate::report::WeldRecord;
+use crate::tracks::{Goal, Micro};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 use stdlib::Handle;
@@ -18,17 +18,32 @@ use stdlib::Handle;
 /// Height of the tool centre point when carrying or travelling, mm above the table.
 pub const TRAVEL_Z: f64 = 130.0;
 /// The tool stands this high above a place before descending to it, mm.
-const APPROACH: f64 = 70.0;
+pub const APPROACH: f64 = 70.0;
 /// A tube is released this far above its seat and drops onto it, mm.
-const RELEASE_DROP: f64 = 0.3;
+pub(crate) const RELEASE_DROP: f64 = 0.3;
 /// Fingers "touch" a tube within this distance, mm.
 const TOUCH: f64 = 0.5;
 /// A closed jaw stands this far from the tube's side: it locates the tube without wedging a
 /// welded assembly held by several clamps, mm.
-const JAW_CLEARANCE: f64 = 0.25;
+pub(crate) const JAW_CLEARANCE: f64 = 0.25;
+
+/// Where along a tube (from its middle, mm) a grasp is tried, in order.
+pub(crate) const GRIP_OFFSETS: [f64; 9] = [
+    0.0, 35.0, -35.0, 105.0, -105.0, 140.0, -140.0, 175.0, -175.0,
+];
+
+/// A tool move as a micro.
+pub(crate) fn tool(arm: usize, wp: Waypoint, speed: f64, place: &str) -> Micro {
+    Micro::Tool {
+        arm,
+        goal: Goal::To(wp),
+        speed,
+        place: place.to_string(),
+    }
+}
 
 impl Cell {
-    fn place_name(&self, h: Handle) -> String {
+    pub(crate) fn place_name(&self, h: Handle) -> String {
         let kind = if self.layout.fastener(h).is_some() {
             "fastener"
         } else if self.layout.container(h).is_some() {
@@ -40,7 +55,7 @@ impl Cell {
     }
 
     /// Where the program believes tube `ti` lies when it is in place `place`.
-    fn believed_pose(&self, ti: usize, place: Handle) -> Result<PlanPose, String> {
+    pub(crate) fn believed_pose(&self, ti: usize, place: Handle) -> Result<PlanPose, String> {
         let t = &self.tubes[ti].geom;
         if let Some(f) = self.layout.fastener(place) {
             return Ok(Layout::seat_pose(f, t.radius));
@@ -58,29 +73,29 @@ impl Cell {
         ))
     }
 
-    fn arm_of(&self, robot: Handle) -> Result<usize, String> {
+    pub(crate) fn arm_of(&self, robot: Handle) -> Result<usize, String> {
         self.arm_index(robot)
             .ok_or_else(|| format!("`{}` is not a robot of this cell", self.spec.name(robot)))
     }
 
-    fn tube_of(&self, object: Handle) -> Result<usize, String> {
+    pub(crate) fn tube_of(&self, object: Handle) -> Result<usize, String> {
         self.tube_index(object)
             .ok_or_else(|| format!("`{}` is not a tube of this cell", self.spec.name(object)))
     }
 
-    fn clamp_of(&self, f: Handle) -> Result<usize, String> {
+    pub(crate) fn clamp_of(&self, f: Handle) -> Result<usize, String> {
         self.clamp_index(f)
             .ok_or_else(|| format!("`{}` is not a fastener of this cell", self.spec.name(f)))
     }
 
-    fn above(p: &PlanPose, dz: f64) -> Waypoint {
+    pub(crate) fn above(p: &PlanPose, dz: f64) -> Waypoint {
         Waypoint {
             at: Point3::new(p.centre[0], p.centre[1], p.centre[2] + dz),
             yaw: p.yaw,
         }
     }
 
-    fn travel(p: &PlanPose) -> Waypoint {
+    pub(crate) fn travel(p: &PlanPose) -> Waypoint {
         Waypoint {
             at: Point3::new(
                 p.centre[0],
@@ -121,21 +136,36 @@ impl Cell {
     }
 
     /// Descend on a tube at `pose`, close the fingers and form the grasp if both touch it.
-    fn grasp_at(
-        &mut self,
+    pub(crate) fn grasp_micros(
+        &self,
         arm: usize,
         ti: usize,
         pose: &PlanPose,
         place: &str,
-    ) -> Result<(), String> {
+    ) -> Vec<Micro> {
         let radius = self.tubes[ti].geom.radius;
-        self.arms[arm].target_tube = Some(ti);
-        self.move_fingers(arm, radius + FINGER_OPEN_GAP)?;
-        self.move_tool(arm, Cell::travel(pose), FAST, place)?;
-        self.move_tool(arm, Cell::above(pose, 0.0), SLOW, place)?;
-        self.move_fingers(arm, radius + 0.05)?;
-        self.wait(0.03)?;
-        self.attach(arm, ti, place)
+        vec![
+            Micro::Target {
+                arm,
+                tube: Some(ti),
+            },
+            Micro::Fingers {
+                arm,
+                gap: radius + FINGER_OPEN_GAP,
+            },
+            tool(arm, Cell::travel(pose), FAST, place),
+            tool(arm, Cell::above(pose, 0.0), SLOW, place),
+            Micro::Fingers {
+                arm,
+                gap: radius + 0.05,
+            },
+            Micro::Wait { seconds: 0.03 },
+            Micro::Attach {
+                arm,
+                tube: ti,
+                place: place.to_string(),
+            },
+        ]
     }
 
     /// Form the grasp: a fixed joint between tool and tube, only if both fingers touch the tube.
@@ -151,6 +181,13 @@ impl Cell {
             });
         };
         let tool = self.tool_pose(arm);
+        let mass = self.tubes[ti].geom.mass;
+        if mass > self.arms[arm].geom.payload {
+            return Err(format!(
+                "payload: tube `{name}` weighs {mass:.2} kg, more than `{}`'s payload of {:.2} kg",
+                self.arms[arm].geom.name, self.arms[arm].geom.payload
+            ));
+        }
         let rel = tool.inverse() * from_pose(self.phys.world.bodies[body].position());
         let tool_body = self.arms[arm].links[4];
         let joint = FixedJointBuilder::new()
@@ -169,42 +206,43 @@ impl Cell {
         Ok(())
     }
 
-    /// Let go of the held tube and lift the tool clear.
-    fn release(&mut self, arm: usize) -> Result<(), String> {
-        if let Some(g) = self.arms[arm].grasp.take()
-            && let Some(j) = g.joint
-        {
-            self.phys.world.remove_impulse_joint(j);
+    /// Let go of the held tube (the fingers stay closed until they open).
+    pub(crate) fn let_go(&mut self, arm: usize) {
+        if let Some(g) = self.arms[arm].grasp.take() {
+            if let Some(j) = g.joint {
+                self.phys.world.remove_impulse_joint(j);
+            }
+            let name = self.tubes[g.tube].geom.name.clone();
+            self.event(format!("`{}` released `{name}`", self.arms[arm].geom.name));
         }
-        let radius = self.arms[arm]
-            .target_tube
-            .map_or(12.5, |t| self.tubes[t].geom.radius);
-        self.move_fingers(arm, radius + FINGER_OPEN_GAP)?;
-        Ok(())
     }
 
-    fn retreat(&mut self, arm: usize) -> Result<(), String> {
-        let p = self.tool_pose(arm).translation.vector;
-        let yaw = self.arms[arm].yaw;
-        let wp = Waypoint {
-            at: Point3::new(p.x, p.y, TRAVEL_Z.max(p.z + APPROACH)),
-            yaw,
-        };
-        self.move_tool(arm, wp, SLOW, "its retreat")?;
-        self.arms[arm].target_tube = None;
-        Ok(())
+    /// Let go, open the fingers, wait for the tube to settle.
+    pub(crate) fn release_micros(&self, arm: usize, ti: usize) -> Vec<Micro> {
+        vec![
+            Micro::Release { arm },
+            Micro::Fingers {
+                arm,
+                gap: self.tubes[ti].geom.radius + FINGER_OPEN_GAP,
+            },
+        ]
     }
 
-    /// The point a place's reach is judged by: its declared `at`.
-    fn declared_at(&self, place: Handle) -> Option<[f64; 2]> {
-        self.layout
-            .fastener(place)
-            .map(|f| f.at)
-            .or_else(|| self.layout.container(place).map(|c| c.at))
+    pub(crate) fn retreat_micros(arm: usize) -> Vec<Micro> {
+        vec![
+            Micro::Tool {
+                arm,
+                goal: Goal::Up,
+                speed: SLOW,
+                place: "its retreat".into(),
+            },
+            Micro::Target { arm, tube: None },
+        ]
     }
 
-    /// Would the open fingers, with the tool at `tool`, stay clear of every other tube?
-    fn fingers_clear(&self, ti: usize, tool: &Isometry3<f64>, gap: f64) -> bool {
+    /// Would the open fingers, with the tool at `tool`, stay more than 1 mm clear of every
+    /// other tube and of every cradle and jaw?
+    pub(crate) fn fingers_clear(&self, ti: usize, tool: &Isometry3<f64>, gap: f64) -> bool {
         let shape = Cuboid::new(Vector::new(
             (FINGER_WIDTH / 2.0) as f32,
             (FINGER_THICK / 2.0) as f32,
@@ -219,20 +257,23 @@ impl Cell {
                     FINGER_TIP - FINGER_LEN / 2.0,
                 );
             let pose = to_pose(&at);
-            self.tubes.iter().enumerate().all(|(i, t)| {
-                let Some(c) = t.collider.and_then(|c| cols.get(c)) else {
-                    return true;
+            cols.iter().all(|(_, c)| {
+                let other = match crate::physics::Part::decode(c.user_data) {
+                    Some(crate::physics::Part::Tube(i)) => i as usize != ti,
+                    Some(crate::physics::Part::Pad(_) | crate::physics::Part::Jaw(_)) => true,
+                    _ => false,
                 };
-                i == ti
+                !other
                     || rapier3d::parry::query::distance(&pose, &shape, c.position(), c.shape())
                         .map_or(true, |d| f64::from(d.distance) > 1.0)
             })
         })
     }
 
-    /// Tool poses to grasp a tube at `src` and set it at `dst`, gripping it at the middle or,
-    /// where another tube lies there (a tee's bar), 35 mm to one side.
-    fn grip_points(
+    /// Tool poses to grasp a tube at `src` and set it at `dst`: the first grip point along the
+    /// tube (its middle, then 35, 105, … mm to either side) where the open fingers clear every
+    /// other tube and fixture at both ends and the arm reaches both; else the first clear one.
+    pub(crate) fn grip_points(
         &self,
         arm: usize,
         ti: usize,
@@ -250,7 +291,9 @@ impl Cell {
             ],
             yaw,
         };
-        for u in [0.0, 35.0, -35.0] {
+        let room = self.tubes[ti].geom.length / 2.0 - FINGER_WIDTH / 2.0 - 5.0;
+        let mut first_clear = None;
+        for u in GRIP_OFFSETS.iter().copied().filter(|u| u.abs() <= room) {
             let (a, b) = (at(src, yaw_src, u), at(dst, yaw_dst, u));
             let tool = |p: &PlanPose| {
                 Isometry3::from_parts(
@@ -259,50 +302,26 @@ impl Cell {
                 )
             };
             if self.fingers_clear(ti, &tool(&a), gap) && self.fingers_clear(ti, &tool(&b), gap) {
-                return (a, b);
+                let reaches = |p: &PlanPose| {
+                    self.check_reach(arm, Cell::above(p, 0.0), "", None).is_ok()
+                        && self.check_reach(arm, Cell::travel(p), "", None).is_ok()
+                };
+                if reaches(&a) && reaches(&b) {
+                    return (a, b);
+                }
+                first_clear.get_or_insert((a, b));
             }
         }
-        (at(src, yaw_src, 0.0), at(dst, yaw_dst, 0.0))
-    }
-
-    pub(crate) fn do_pick_and_place(
-        &mut self,
-        robot: Handle,
-        from: Handle,
-        to: Handle,
-        object: Handle,
-    ) -> Result<(), String> {
-        let arm = self.arm_of(robot)?;
-        let ti = self.tube_of(object)?;
-        let (src_tube, dst_tube) = (self.believed_pose(ti, from)?, self.believed_pose(ti, to)?);
-        let (from_name, to_name) = (self.place_name(from), self.place_name(to));
-        let (src, dst) = self.grip_points(arm, ti, &src_tube, &dst_tube);
-        for (p, name, h) in [(&src, &from_name, from), (&dst, &to_name, to)] {
-            let declared = self.declared_at(h);
-            self.check_reach(arm, Cell::above(p, 0.0), name, declared)?;
-            self.check_reach(arm, Cell::travel(p), name, declared)?;
-        }
-        self.grasp_at(arm, ti, &src, &from_name)?;
-        let src_travel = Cell::travel(&src);
-        self.move_tool(
-            arm,
-            Cell::above(&src, APPROACH.min(src_travel.at.z - src.centre[2])),
-            SLOW,
-            &from_name,
-        )?;
-        self.move_tool(arm, src_travel, SLOW, &from_name)?;
-        self.move_tool(arm, Cell::travel(&dst), FAST, &to_name)?;
-        self.move_tool(arm, Cell::above(&dst, 20.0), SLOW, &to_name)?;
-        self.move_tool(arm, Cell::above(&dst, RELEASE_DROP), SLOW / 3.0, &to_name)?;
-        self.release(arm)?;
-        self.wait(0.1)?;
-        self.check_seated(ti, to, &to_name)?;
-        self.retreat(arm)?;
-        Ok(())
+        first_clear.unwrap_or((at(src, yaw_src, 0.0), at(dst, yaw_dst, 0.0)))
     }
 
     /// After a release: the tube must lie where the place holds it (the clamp as it physically stands).
-    fn check_seated(&self, ti: usize, place: Handle, place_name: &str) -> Result<(), String> {
+    pub(crate) fn check_seated(
+        &self,
+        ti: usize,
+        place: Handle,
+        place_name: &str,
+    ) -> Result<(), String> {
         let Some(pose) = self.tube_pose(ti) else {
             return Ok(());
         };
@@ -328,36 +347,7 @@ impl Cell {
         Ok(())
     }
 
-    pub(crate) fn do_clamp(&mut self, robot: Handle, f: Handle, close: bool) -> Result<(), String> {
-        self.arm_of(robot)?;
-        let ci = self.clamp_of(f)?;
-        let size = self.clamps[ci].size;
-        if !close {
-            self.move_jaws(ci, size + JAW_OPEN_GAP)?;
-            self.clamps[ci].closed = false;
-            return Ok(());
-        }
-        // Close onto the tube lying between the jaws, if any; on an empty clamp, close to its stop.
-        let centre = Vector3::new(
-            self.clamps[ci].geom.actual_at[0],
-            self.clamps[ci].geom.actual_at[1],
-            0.0,
-        );
-        let inside = (0..self.tubes.len()).find(|&i| {
-            self.tube_pose(i).is_some_and(|p| {
-                let mut d = p.translation.vector - centre;
-                d.z = 0.0;
-                d.norm() < 40.0
-            })
-        });
-        let gap = inside.map_or(size - 4.0, |i| self.tubes[i].geom.radius + JAW_CLEARANCE);
-        self.move_jaws(ci, gap)?;
-        self.wait(0.05)?;
-        self.clamps[ci].closed = true;
-        Ok(())
-    }
-
-    fn segment(&self, ti: usize) -> Option<Segment> {
+    pub(crate) fn segment(&self, ti: usize) -> Option<Segment> {
         let p = self.tube_pose(ti)?;
         let g = &self.tubes[ti].geom;
         let half = p.rotation * Vector3::new(g.length / 2.0, 0.0, 0.0);
@@ -372,65 +362,12 @@ impl Cell {
         (0..self.tubes.len()).map(|i| self.segment(i)).collect()
     }
 
-    pub(crate) fn do_weld(&mut self, robot: Handle, a: Handle, b: Handle) -> Result<(), String> {
-        let arm = self.arm_of(robot)?;
-        let (ia, ib) = (self.tube_of(a)?, self.tube_of(b)?);
-        let (na, nb) = (
-            self.tubes[ia].geom.name.clone(),
-            self.tubes[ib].geom.name.clone(),
-        );
-        let (Some(sa), Some(sb)) = (self.segment(ia), self.segment(ib)) else {
-            return Err(format!(
-                "cannot weld `{na}` to `{nb}`: one of them is not in the cell"
-            ));
-        };
-        let m = judge::meet(&sa, &sb);
-        // Surface gap: axis distance less the radii, for end-to-side meetings; end to end for butts.
-        let gap = if m.angle_deg < judge::ANGLE_TOL {
-            m.distance
-        } else {
-            m.distance - sa.radius.max(sb.radius)
-        };
-        if gap > self.config.weld_gap {
-            return Err(format!(
-                "cannot weld `{na}` to `{nb}`: they do not touch (gap {gap:.1} mm, tolerance {:.1} mm)",
-                self.config.weld_gap
-            ));
-        }
-        let point = (m.point_a + m.point_b) / 2.0;
-        let yaw = {
-            let d = sa.dir();
-            d.y.atan2(d.x)
-        };
-        let spot = PlanPose {
-            centre: [point.x, point.y, point.z + sa.radius.max(sb.radius) + 25.0],
-            yaw,
-        };
-        let place = format!("the joint of `{na}` and `{nb}`");
-        self.check_reach(arm, Cell::above(&spot, 0.0), &place, None)?;
-        self.move_fingers(arm, 6.0)?;
-        self.move_tool(arm, Cell::travel(&spot), FAST, &place)?;
-        self.move_tool(arm, Cell::above(&spot, 0.0), SLOW, &place)?;
-        self.wait(0.25)?;
-        self.join_bodies(ia, ib);
-        self.welds.push(WeldRecord {
-            a: na.clone(),
-            b: nb.clone(),
-            point: point.into(),
-            gap,
-            step: self.step,
-        });
-        self.event(format!("welded `{na}` to `{nb}` (gap {gap:.2} mm)"));
-        self.move_tool(arm, Cell::travel(&spot), SLOW, &place)?;
-        Ok(())
-    }
-
     /// A weld makes two tubes one rigid body: the colliders of `b`'s body move onto `a`'s.
     /// Tubes already one body (the weld closing a frame) stay so: the loop needs no joint.
     /// A weld is a multibody fixed joint between the two tubes' bodies (measured to hold
     /// exactly, where an impulse joint sags). A multibody cannot close a loop: the weld that
     /// closes a frame joins tubes already one rigid tree, so it needs no joint of its own.
-    fn join_bodies(&mut self, ia: usize, ib: usize) {
+    pub(crate) fn join_bodies(&mut self, ia: usize, ib: usize) {
         let (Some(ba), Some(bb)) = (self.tube_body(ia), self.tube_body(ib)) else {
             return;
         };
@@ -467,40 +404,5 @@ impl Cell {
         }
         group.sort_unstable();
         group
-    }
-
-    pub(crate) fn do_offset(&mut self, object: Handle, dx: f64, dy: f64) -> Result<(), String> {
-        let ti = self.tube_of(object)?;
-        let name = self.tubes[ti].geom.name.clone();
-        let Some(pose) = self.tube_pose(ti) else {
-            return Err(format!("tube `{name}` is not in the cell"));
-        };
-        let here = PlanPose {
-            centre: pose.translation.vector.into(),
-            yaw: {
-                let x = pose.rotation * Vector3::x();
-                x.y.atan2(x.x)
-            },
-        };
-        let mut there = here;
-        there.centre[0] += dx;
-        there.centre[1] += dy;
-        let place = format!("tube `{name}`");
-        let arm = (0..self.arms.len())
-            .find(|&a| {
-                self.check_reach(a, Cell::above(&here, 0.0), &place, None)
-                    .is_ok()
-                    && self
-                        .check_reach(a, Cell::above(&there, 0.0), &place, None)
-                        .is_ok()
-            })
-            .ok_or_else(|| {
-                format!("unreachable: no arm reaches {place} and its offset position")
-            })?;
-        self.grasp_at(arm, ti, &here, &place)?;
-        self.move_tool(arm, Cell::above(&there, 0.0), SLOW / 3.0, &place)?;
-        self.release(arm)?;
-        self.retreat(arm)?;
-        Ok(())
     }
 }

@@ -60,7 +60,9 @@ pub fn groups(of: Group) -> InteractionGroups {
     } else if of == G_TUBE {
         G_STATIC | G_JAW | G_TUBE | G_ARM | G_FINGER
     } else {
-        G_STATIC | G_JAW | G_TUBE
+        // Arm links and fingers meet everything, each other included: arm–arm and self-contact
+        // are judged by the watchdog (adjacent links of one arm are let through there).
+        G_STATIC | G_JAW | G_TUBE | G_ARM | G_FINGER
     };
     InteractionGroups::new(of, filter, InteractionTestMode::And)
 }

@@ -21,13 +21,26 @@ pub struct Failure {
     pub command: String,
     pub time: f64,
     pub reason: String,
+    /// The robot whose track the failing command was in.
+    pub robot: Option<String>,
 }
 
 impl std::fmt::Display for Failure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self.step {
-            Some(s) => write!(f, "step {}: {}: {}", s + 1, self.command, self.reason),
-            None => write!(f, "{}: {}", self.command, self.reason),
+            Some(s) => write!(
+                f,
+                "step {} (t = {:.2} s): {}: {}",
+                s + 1,
+                self.time,
+                self.command,
+                self.reason
+            ),
+            None => write!(
+                f,
+                "{} (t = {:.2} s): {}",
+                self.command, self.time, self.reason
+            ),
         }
     }
 }
@@ -59,23 +72,6 @@ pub struct StepRecord {
     pub commands: Vec<CommandRecord>,
     /// Tube states when the step ended (or failed).
     pub tubes: Vec<TubeState>,
-}
-
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct TracePose {
-    pub name: String,
-    pub centre: [f64; 3],
-    /// Rotation quaternion `[x, y, z, w]`.
-    pub rotation: [f64; 4],
-}
-
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct TraceFrame {
-    pub time: f64,
-    pub step: Option<usize>,
-    pub tubes: Vec<TracePose>,
-    /// Each arm's six joint angles, radians.
-    pub arms: Vec<[f64; 6]>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -149,6 +145,16 @@ pub struct FinalPose {
     pub fixture: Option<String>,
     pub error_mm: Option<f64>,
     pub error_deg: Option<f64>,
+    /// Whether the error is within the pose tolerance (`None`: not in a fastener).
+    pub within_tolerance: Option<bool>,
+}
+
+/// An `in(tube, place)` goal judged on the final cell.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PlaceCheck {
+    pub goal: String,
+    pub verified: bool,
+    pub note: String,
 }
 
 /// After the program: clamps opened and the assembly left to settle.
@@ -193,6 +199,8 @@ pub struct Report {
     pub verdict: Verdict,
     pub failure: Option<Failure>,
     pub goals: Vec<GoalCheck>,
+    /// `in` goals.
+    pub places: Vec<PlaceCheck>,
     pub joints: Vec<JointFound>,
     pub welds: Vec<WeldRecord>,
     pub hold: Option<HoldCheck>,
@@ -209,7 +217,7 @@ pub struct Report {
     /// The script line of the failing plan action's call (map it with the source map).
     pub script_line: Option<usize>,
     #[serde(skip)]
-    pub trace: Vec<TraceFrame>,
+    pub trace: crate::trace::Trace,
 }
 
 fn r1(x: f64) -> f64 {
@@ -225,9 +233,9 @@ impl Report {
         serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
     }
 
-    /// The pose trace (one frame per plan step end, more if `trace_every` was set) as JSON.
+    /// The motion trace (docs/sim.md, "The motion trace") as JSON.
     pub fn trace_json(&self) -> String {
-        serde_json::to_string(&self.trace).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+        self.trace.to_json()
     }
 
     /// The table a person reads.
@@ -260,11 +268,32 @@ impl Report {
                 ));
             }
         }
+        for p in &self.places {
+            s.push_str(&format!(
+                "{:<24} {:<10} {:<7} {}{}\n",
+                p.goal,
+                "place",
+                "-",
+                if p.verified { "yes" } else { "NO" },
+                if p.note.is_empty() {
+                    String::new()
+                } else {
+                    format!("  ({})", p.note)
+                }
+            ));
+        }
         if !self.final_poses.is_empty() {
             s.push_str("\ntube       x (mm)   y (mm)   z (mm)   yaw (°)  fixture     error\n");
             for p in &self.final_poses {
                 let err = match (p.error_mm, p.error_deg) {
-                    (Some(m), Some(d)) => format!("{m:.2} mm / {d:.2}°"),
+                    (Some(m), Some(d)) => format!(
+                        "{m:.2} mm / {d:.2}°{}",
+                        if p.within_tolerance == Some(false) {
+                            "  OUT OF TOLERANCE"
+                        } else {
+                            ""
+                        }
+                    ),
                     _ => String::new(),
                 };
                 s.push_str(&format!(
@@ -304,14 +333,32 @@ impl Report {
         ));
         match (&self.verdict, &self.failure) {
             (Verdict::AllVerified, _) => s.push_str(&format!(
-                "all joints verified ({} of {})\n",
+                "all joints verified ({} of {}){}\n",
                 self.goals.len(),
-                self.goals.len()
+                self.goals.len(),
+                if self.places.is_empty() {
+                    String::new()
+                } else {
+                    format!(", {} place goal(s) verified", self.places.len())
+                }
             )),
             (_, Some(f)) => s.push_str(&format!("execution failed at {f}\n")),
             (_, None) => {
-                let missing = self.goals.iter().filter(|g| !g.verified).count();
-                s.push_str(&format!("{missing} goal joint(s) not verified\n"))
+                let missing = self.goals.iter().filter(|g| !g.verified).count()
+                    + self.places.iter().filter(|g| !g.verified).count();
+                let off = self
+                    .final_poses
+                    .iter()
+                    .filter(|p| p.within_tolerance == Some(false))
+                    .count();
+                if missing > 0 {
+                    s.push_str(&format!("{missing} goal(s) not verified\n"));
+                }
+                if off > 0 {
+                    s.push_str(&format!(
+                        "{off} tube(s) outside the pose tolerance of their fixture\n"
+                    ));
+                }
             }
         }
         s

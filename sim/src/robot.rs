@@ -1,14 +1,17 @@
-//! `stdlib::Robot` for the cell: each call runs its motions to completion in simulated time,
-//! is recorded under the current plan step, and the first failure stops the run (every later
-//! call fails with the same reason). Step ends snapshot where every tube is.
+//! `stdlib::Robot` for the cell: each call is checked against the command rules (the recording
+//! robot's, the same as `exec --dry-run`), then queued in its robot's track; at `end_step` all
+//! tracks of the step run together on one clock. Outside a step a call runs at once. The first
+//! failure stops the run (every later call fails with the same reason). Step ends snapshot
+//! where every tube is; a panic of the physics engine is an internal-error failure.
 
 use crate::cell::Cell;
 use crate::report::{CommandRecord, Failure, StepRecord, TubeState};
+use crate::tracks::{Cmd, Track};
 use nalgebra::Vector3;
 use stdlib::{Handle, Robot, RobotError, RobotResult};
 
 impl Cell {
-    fn record_mut(&mut self) -> &mut StepRecord {
+    pub(crate) fn record_mut(&mut self) -> &mut StepRecord {
         let step = self.step;
         if self
             .records
@@ -25,40 +28,87 @@ impl Cell {
         &mut self.records[n]
     }
 
-    fn command(
+    /// A command that fails before it runs (a broken rule): recorded and the run stops.
+    fn refuse(&mut self, call: String, reason: String) -> RobotResult {
+        let time = self.time;
+        self.record_mut().commands.push(CommandRecord {
+            call: call.clone(),
+            start: time,
+            end: time,
+            outcome: reason.clone(),
+        });
+        let robot = self.track.map(|h| self.spec.name(h).to_string());
+        let failure = Failure {
+            step: self.step,
+            command: call,
+            time,
+            reason,
+            robot,
+        };
+        let msg = failure.to_string();
+        self.failure = Some(failure);
+        self.snapshot();
+        Err(RobotError::new(msg))
+    }
+
+    /// Check a command against the rules, then queue it in its robot's track of the open step
+    /// (tracks run together at `end_step`), or run it now outside a step.
+    fn submit(
         &mut self,
         call: String,
-        f: impl FnOnce(&mut Cell) -> Result<(), String>,
+        rule: impl FnOnce(&mut stdlib::RecordingRobot) -> RobotResult,
+        cmd: Cmd,
+        robot: Option<Handle>,
     ) -> RobotResult {
         if let Some(fail) = &self.failure {
             return Err(RobotError::new(format!("the run already failed: {fail}")));
         }
-        self.command = call.clone();
-        let start = self.time;
-        let outcome = f(self);
-        let end = self.time;
-        let text = match &outcome {
-            Ok(()) => "ok".to_string(),
-            Err(e) => e.clone(),
-        };
-        self.record_mut().commands.push(CommandRecord {
-            call: call.clone(),
-            start,
-            end,
-            outcome: text,
-        });
-        match outcome {
-            Ok(()) => Ok(()),
-            Err(reason) => {
+        if let Err(e) = rule(&mut self.rules) {
+            return self.refuse(call, e.message);
+        }
+        let key = self.track.or(robot);
+        if self.step.is_some() {
+            match self.pending.iter_mut().find(|t| t.robot == key) {
+                Some(t) => t.cmds.push_back((call, cmd)),
+                None => {
+                    let mut t = Track::new(key);
+                    t.cmds.push_back((call, cmd));
+                    self.pending.push(t);
+                }
+            }
+            return Ok(());
+        }
+        let mut t = Track::new(key);
+        t.cmds.push_back((call, cmd));
+        self.run_guarded(vec![t])
+    }
+
+    /// Run tracks; a panic of the physics engine becomes an internal-error failure of the step
+    /// and nothing more is simulated.
+    fn run_guarded(&mut self, tracks: Vec<Track>) -> RobotResult {
+        if tracks.is_empty() {
+            return Ok(());
+        }
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            self.run_step_tracks(tracks)
+        }));
+        match r {
+            Ok(Ok(())) => Ok(()),
+            Ok(Err(msg)) => Err(RobotError::new(msg)),
+            Err(payload) => {
+                self.poisoned = true;
                 let failure = Failure {
                     step: self.step,
-                    command: call,
+                    command: self.command.clone(),
                     time: self.time,
-                    reason,
+                    reason: format!(
+                        "internal error: the physics engine panicked ({}); this is a bug in asmplan, not in the program",
+                        stdlib::runtime::panic_text(&*payload)
+                    ),
+                    robot: None,
                 };
                 let msg = failure.to_string();
                 self.failure = Some(failure);
-                self.snapshot();
                 Err(RobotError::new(msg))
             }
         }
@@ -119,7 +169,7 @@ impl Cell {
             .collect()
     }
 
-    fn snapshot(&mut self) {
+    pub(crate) fn snapshot(&mut self) {
         let states = self.tube_states();
         self.record_mut().tubes = states;
         self.record_trace();
@@ -141,45 +191,97 @@ impl Robot for Cell {
             self.n(to),
             self.n(object)
         );
-        self.command(call, |c| c.do_pick_and_place(robot, from, to, object))
+        let cmd = Cmd::Pick {
+            robot,
+            from,
+            to,
+            object,
+        };
+        self.submit(
+            call,
+            |r| r.pick_and_place(robot, from, to, object),
+            cmd,
+            Some(robot),
+        )
     }
 
     fn offset_x(&mut self, object: Handle, mm: f64) -> RobotResult {
         let call = format!("offset_x({}, {mm})", self.n(object));
-        self.command(call, |c| c.do_offset(object, mm, 0.0))
+        let cmd = Cmd::Offset {
+            object,
+            dx: mm,
+            dy: 0.0,
+            robot: None,
+        };
+        self.submit(call, |r| r.offset_x(object, mm), cmd, None)
     }
 
     fn offset_y(&mut self, object: Handle, mm: f64) -> RobotResult {
         let call = format!("offset_y({}, {mm})", self.n(object));
-        self.command(call, |c| c.do_offset(object, 0.0, mm))
+        let cmd = Cmd::Offset {
+            object,
+            dx: 0.0,
+            dy: mm,
+            robot: None,
+        };
+        self.submit(call, |r| r.offset_y(object, mm), cmd, None)
     }
 
     fn open(&mut self, robot: Handle, fastener: Handle) -> RobotResult {
         let call = format!("open({}, {})", self.n(robot), self.n(fastener));
-        self.command(call, |c| c.do_clamp(robot, fastener, false))
+        let cmd = Cmd::Clamp {
+            robot,
+            fastener,
+            close: false,
+        };
+        self.submit(call, |r| r.open(robot, fastener), cmd, Some(robot))
     }
 
     fn close(&mut self, robot: Handle, fastener: Handle) -> RobotResult {
         let call = format!("close({}, {})", self.n(robot), self.n(fastener));
-        self.command(call, |c| c.do_clamp(robot, fastener, true))
+        let cmd = Cmd::Clamp {
+            robot,
+            fastener,
+            close: true,
+        };
+        self.submit(call, |r| r.close(robot, fastener), cmd, Some(robot))
     }
 
     fn weld(&mut self, robot: Handle, a: Handle, b: Handle) -> RobotResult {
         let call = format!("weld({}, {}, {})", self.n(robot), self.n(a), self.n(b));
-        self.command(call, |c| c.do_weld(robot, a, b))
+        let cmd = Cmd::Weld { robot, a, b };
+        self.submit(call, |r| r.weld(robot, a, b), cmd, Some(robot))
     }
 
     fn begin_step(&mut self, step: usize) -> RobotResult {
         self.step = Some(step);
+        self.track = None;
+        self.pending.clear();
+        let _ = self.rules.begin_step(step);
+        Ok(())
+    }
+
+    fn begin_track(&mut self, step: usize, robot: Handle) -> RobotResult {
+        self.track = Some(robot);
+        if let Err(e) = self.rules.begin_track(step, robot) {
+            let call = format!("track({})", self.n(robot));
+            return self.refuse(call, e.message);
+        }
         Ok(())
     }
 
     fn end_step(&mut self, step: usize) -> RobotResult {
+        let tracks = std::mem::take(&mut self.pending);
         if self.failure.is_none() {
             self.step = Some(step);
+            let _ = self.run_guarded(tracks);
+        }
+        if self.failure.is_none() {
             self.snapshot();
         }
+        let _ = self.rules.end_step(step);
         self.step = None;
+        self.track = None;
         match &self.failure {
             Some(f) => Err(RobotError::new(f.to_string())),
             None => Ok(()),

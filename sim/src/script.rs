@@ -27,13 +27,43 @@ pub fn run(script: &str, scene: &SceneSpec, config: SimConfig) -> Result<Report,
                 },
                 time: report.sim_time_s,
                 reason: e.message.clone(),
+                robot: None,
             });
             report.verdict = Verdict::ExecutionFailed;
         }
         report.script_error = Some(e.to_string());
         report.script_line = e.call_line.or(e.line);
+        // Tracks run at `end_step`: the failing call is the op in the failing robot's track.
+        let map = stdlib::SourceMap::from_script(script);
+        let at_barrier = report
+            .script_line
+            .and_then(|l| map.origin(l))
+            .is_none_or(|o| matches!(o, stdlib::Origin::Barrier { .. }));
+        if let Some(f) = &report.failure
+            && at_barrier
+            && let (Some(step), Some(robot)) = (f.step, &f.robot)
+            && let Some(line) = op_line(&map, step, robot)
+        {
+            report.script_line = Some(line);
+        }
     }
     Ok(report)
+}
+
+/// The script line of the action call in `robot`'s track of plan step `step` (0-based).
+fn op_line(map: &stdlib::SourceMap, step: usize, robot: &str) -> Option<usize> {
+    let track = map.lines.iter().find_map(|(l, o)| match o {
+        stdlib::Origin::Track { step: s, robot: r } if *s == step && r == robot => Some(*l),
+        stdlib::Origin::ActionBody { .. }
+        | stdlib::Origin::Barrier { .. }
+        | stdlib::Origin::Track { .. }
+        | stdlib::Origin::Op { .. } => None,
+    });
+    let ops = map.op_lines(step);
+    match track {
+        Some(t) => ops.into_iter().find(|&l| l > t),
+        None => ops.first().copied(),
+    }
 }
 
 /// Simulate a lowered script on its own: the scene comes from its declarations.

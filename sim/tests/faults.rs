@@ -60,7 +60,7 @@ fn a_missing_tube_is_caught_at_the_grasp() {
 
 #[test]
 fn a_moved_fastener_is_caught_when_its_tube_is_set_in() {
-    let r = run_with("tee", vec![Fault::Moved("f_bar".into())]);
+    let r = run_with("tee", vec![Fault::parse("moved:f_bar").expect("fault")]);
     let (step, command, reason) = failure(&r);
     assert_eq!(step, Some(1), "f_bar is filled in step 2: {reason}");
     assert!(command.contains("f_bar"), "{command}");
@@ -83,10 +83,8 @@ fn a_fastener_out_of_reach_fails_at_the_first_move_there() {
     let r = run_calls_in(&ex.spec, &ex.calls, SimConfig::default()).expect("cell builds");
     let (step, command, reason) = failure(&r);
     assert_eq!(step, Some(1), "{reason}");
-    assert!(
-        command.starts_with("pick_and_place(arm, tray, f2, tube2)"),
-        "{command}"
-    );
+    // Opening f2 is the first thing the arm must reach it for.
+    assert!(command.starts_with("open(arm, f2)"), "{command}");
     assert!(
         reason.contains("unreachable") && reason.contains("fastener `f2`"),
         "{reason}"
@@ -125,7 +123,8 @@ fn a_fault_on_an_unknown_object_is_a_setup_error() {
 
 #[test]
 fn welding_tubes_that_do_not_touch_fails() {
-    // Weld before the second tube is placed: the tubes are far apart.
+    // Weld before the second tube is placed: the rules refuse it (tube2 lies loose in the
+    // tray), before any motion.
     let ex = demo::corner();
     let mut calls = ex.calls.clone();
     let weld = calls
@@ -137,5 +136,5 @@ fn welding_tubes_that_do_not_touch_fails() {
     let r = run_calls_in(&ex.spec, &calls, SimConfig::default()).expect("cell builds");
     let (_, command, reason) = failure(&r);
     assert!(command.starts_with("weld"), "{command}");
-    assert!(reason.contains("do not touch"), "{reason}");
+    assert!(reason.contains("`tube2` lies loose in `tray`"), "{reason}");
 }

@@ -3,13 +3,15 @@
 //! stops the script at the line that caused it. Also reads the scene a lowered script declares.
 //! It knows nothing of the planner or of `.asm` spans (the source map joins those).
 
+use crate::call::RobotCall;
 use crate::engine::{self, Limits};
-use crate::robot::{Robot, RobotResult};
+use crate::robot::{Robot, RobotError, RobotResult};
 pub use crate::run_error::{ErrorKind, RuntimeError, from_parse};
 use crate::run_error::{from_eval, internal};
 use crate::scene::SceneSpec;
 use crate::session::{Link, Mode, Request, Session, SessionHost, State};
 use std::cell::RefCell;
+use std::panic::AssertUnwindSafe;
 use std::rc::Rc;
 use std::sync::mpsc;
 
@@ -44,7 +46,7 @@ pub fn run(
 ) -> Result<RunSummary, RuntimeError> {
     let (req_tx, req_rx) = mpsc::channel::<Request>();
     let (resp_tx, resp_rx) = mpsc::channel::<RobotResult>();
-    std::thread::scope(|s| {
+    std::thread::scope(move |s| {
         let script_side = std::thread::Builder::new()
             .name("rhai".into())
             .stack_size(16 << 20)
@@ -60,11 +62,27 @@ pub fn run(
             Err(e) => return Err(internal(format!("cannot start the script thread: {e}"))),
         };
         let mut log_lines = 0;
-        for req in req_rx {
+        let mut step = None;
+        let mut crashed = None;
+        for req in &req_rx {
             match req {
                 Request::Call(call) => {
-                    let r = call.apply(robot);
-                    if resp_tx.send(r).is_err() {
+                    if let RobotCall::BeginStep(s) | RobotCall::EndStep(s) = &call {
+                        step = Some(*s);
+                    }
+                    // A panic in the robot (the physics engine) must not leave the script
+                    // thread waiting for an answer: it becomes this call's error, and the
+                    // robot is not called again (its state may be broken).
+                    let r = std::panic::catch_unwind(AssertUnwindSafe(|| call.apply(robot)));
+                    let r = match r {
+                        Ok(r) => r,
+                        Err(payload) => {
+                            let msg = internal_message(&*payload, step);
+                            crashed = Some(msg.clone());
+                            Err(RobotError::new(msg))
+                        }
+                    };
+                    if resp_tx.send(r).is_err() || crashed.is_some() {
                         break;
                     }
                 }
@@ -74,14 +92,50 @@ pub fn run(
                 }
             }
         }
-        match script_side.join() {
+        // Dropping both ends first: a script still sending or waiting gets an error, not a hang.
+        drop(resp_tx);
+        drop(req_rx);
+        let joined = script_side.join();
+        if let Some(msg) = crashed {
+            return Err(RuntimeError {
+                kind: ErrorKind::Robot,
+                message: msg,
+                line: None,
+                column: None,
+                call_line: None,
+                step,
+            });
+        }
+        match joined {
             Ok(r) => r.map(|(_, mut summary)| {
                 summary.log_lines = log_lines;
                 summary
             }),
-            Err(_) => Err(internal("the script thread panicked".into())),
+            Err(payload) => Err(internal(format!(
+                "internal error: the script thread panicked: {}",
+                panic_text(&*payload)
+            ))),
         }
     })
+}
+
+/// The text of a panic's payload.
+pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "no message".to_string()
+    }
+}
+
+fn internal_message(payload: &(dyn std::any::Any + Send), step: Option<usize>) -> String {
+    let at = step.map_or_else(String::new, |s| format!(" in plan step {}", s + 1));
+    format!(
+        "internal error: the robot (simulation) crashed{at}: {}; this is a bug in asmplan, not in the program",
+        panic_text(payload)
+    )
 }
 
 /// The scene a lowered script declares with `scene_object`, `scene_init` and `scene_goal`

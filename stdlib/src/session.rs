@@ -42,6 +42,26 @@ pub(crate) struct State {
     pub(crate) declared: SceneSpec,
     /// A scene declaration itself was wrong (scene mode).
     pub(crate) scene_bad: bool,
+    /// Bytes of log text sent so far, and whether the budget ran out.
+    pub(crate) log_bytes: usize,
+    pub(crate) log_truncated: bool,
+}
+
+/// The most text one `log`/`print`/`debug` message carries, bytes (the rest is cut).
+pub const LOG_MESSAGE_BYTES: usize = 4096;
+/// The most log text one run sends to the robot, bytes; then one "log truncated" note.
+pub const LOG_BUDGET_BYTES: usize = 256 * 1024;
+
+/// `text` cut to at most `max` bytes (at a character boundary), saying how much was cut.
+pub fn clip(text: String, max: usize) -> String {
+    if text.len() <= max {
+        return text;
+    }
+    let mut end = max;
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!("{}… ({} bytes cut)", &text[..end], text.len() - end)
 }
 
 pub(crate) struct Session {
@@ -215,9 +235,27 @@ impl Session {
         if spec.name == "to_string" {
             return Ok(Dynamic::from(text));
         }
-        if let Mode::Run(link) = &self.mode
-            && link.tx.send(Request::Log(text)).is_err()
-        {
+        let Mode::Run(link) = &self.mode else {
+            return Ok(Dynamic::UNIT);
+        };
+        let text = {
+            let mut st = self.state.borrow_mut();
+            if st.log_truncated {
+                return Ok(Dynamic::UNIT);
+            }
+            let text = clip(text, LOG_MESSAGE_BYTES);
+            st.log_bytes += text.len();
+            if st.log_bytes > LOG_BUDGET_BYTES {
+                st.log_truncated = true;
+                format!(
+                    "log truncated: the program logged more than {} KiB; later messages are dropped",
+                    LOG_BUDGET_BYTES / 1024
+                )
+            } else {
+                text
+            }
+        };
+        if link.tx.send(Request::Log(text)).is_err() {
             return Err(fail("the robot is gone", pos));
         }
         Ok(Dynamic::UNIT)

@@ -297,3 +297,83 @@ fn declarations_must_match_the_scene_a_script_runs_in() {
         e.message
     );
 }
+
+/// A robot that panics on its first command, as the physics engine did on `reach: 1e20`.
+struct Crashing;
+
+impl stdlib::Robot for Crashing {
+    fn pick_and_place(
+        &mut self,
+        _: stdlib::Handle,
+        _: stdlib::Handle,
+        _: stdlib::Handle,
+        _: stdlib::Handle,
+    ) -> stdlib::RobotResult {
+        Ok(())
+    }
+    fn offset_x(&mut self, _: stdlib::Handle, _: f64) -> stdlib::RobotResult {
+        Ok(())
+    }
+    fn offset_y(&mut self, _: stdlib::Handle, _: f64) -> stdlib::RobotResult {
+        Ok(())
+    }
+    fn open(&mut self, _: stdlib::Handle, _: stdlib::Handle) -> stdlib::RobotResult {
+        panic!("index out of bounds (injected, as in parry3d's epa3)")
+    }
+    fn close(&mut self, _: stdlib::Handle, _: stdlib::Handle) -> stdlib::RobotResult {
+        Ok(())
+    }
+    fn weld(
+        &mut self,
+        _: stdlib::Handle,
+        _: stdlib::Handle,
+        _: stdlib::Handle,
+    ) -> stdlib::RobotResult {
+        Ok(())
+    }
+}
+
+#[test]
+fn a_panic_in_the_robot_ends_the_run_with_an_internal_error_naming_the_step() {
+    let script = format!("{CELL_LETS}{GOOD}");
+    let scene = cell();
+    // The run happens on a helper thread so a hang fails the test instead of stalling it.
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let r = stdlib::run(&script, &mut Crashing, &scene, &Limits::default());
+        let _ = tx.send(r);
+    });
+    let r = rx
+        .recv_timeout(std::time::Duration::from_secs(120))
+        .expect("the run ended instead of waiting forever");
+    let e = r.expect_err("a crash is an error");
+    assert!(e.message.starts_with("internal error"), "{e}");
+    assert!(e.message.contains("plan step 1"), "{e}");
+    assert!(e.message.contains("epa3"), "{e}");
+    assert_eq!(e.step, Some(0));
+}
+
+#[test]
+fn the_log_has_a_byte_budget() {
+    let scene = cell();
+    let mut robot = stdlib::RecordingRobot::new(&scene);
+    let script = "let s = \"x\"; let j = 0; while j < 12 { s += s; j += 1; }\n\
+                  let i = 0; while i < 200 { log(s); i += 1; }";
+    stdlib::run(script, &mut robot, &scene, &Limits::default()).expect("runs");
+    let logs: Vec<String> = robot
+        .trace()
+        .iter()
+        .filter_map(|e| match &e.what {
+            stdlib::recording::Recorded::Log(m) => Some(m.clone()),
+            stdlib::recording::Recorded::Call(_) => None,
+        })
+        .collect();
+    let bytes: usize = logs.iter().map(String::len).sum();
+    assert!(bytes <= 300 * 1024, "{bytes} bytes logged");
+    assert!(
+        logs.last().is_some_and(|m| m.starts_with("log truncated")),
+        "{:?}",
+        logs.last()
+    );
+    assert!(logs.len() < 200);
+}

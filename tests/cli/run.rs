@@ -37,9 +37,10 @@ fn run_verifies_the_corner_and_writes_svg_and_trace() {
     );
     let t: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&trace).expect("trace")).expect("json");
+    assert_eq!(t["format"], "asmplan-trace");
     assert!(
-        t.as_array().is_some_and(|a| a.len() >= 3),
-        "a frame per step"
+        t["frames"].as_array().is_some_and(|a| a.len() >= 30),
+        "frames at 30 Hz"
     );
     // An existing output file is not overwritten without --force.
     let again = asmplan(&[

@@ -4,8 +4,8 @@
 // Run it with `asmplan exec FILE.rhai --dry-run`. Change the .asm file and lower again rather than edit this.
 
 // ---- scene: the cell this program was lowered for (read by `asmplan exec`) ----
-scene_object("west", "robot", "robot", #{base: [-300.0, -450.0], reach: 750.0});
-scene_object("east", "robot", "robot", #{base: [300.0, -450.0], reach: 750.0});
+scene_object("west", "robot", "robot", #{base: [-300.0, -450.0], reach: 800.0});
+scene_object("east", "robot", "robot", #{base: [300.0, -450.0], reach: 800.0});
 scene_object("tray_w", "container", "container", #{at: [-450.0, 250.0]});
 scene_object("tray_e", "container", "container", #{at: [450.0, 250.0]});
 scene_object("wb", "fastener", "fastener", #{angle: 0.0, at: [-262.5, -150.0]});
