@@ -40,6 +40,8 @@ pub enum Command {
     Export(ExportArgs),
     /// An interactive session: load a cell, plan, step, lower, run.
     Repl(ReplArgs),
+    /// The workbench: a local web page to edit, check, plan and watch the cells of DIR.
+    Serve(crate::serve::ServeArgs),
 }
 
 #[derive(Args, Debug)]

@@ -6,6 +6,7 @@ mod commands;
 mod exit;
 mod pipeline;
 mod repl;
+mod serve;
 
 use clap::Parser;
 use std::process::ExitCode;
@@ -32,6 +33,7 @@ fn main() -> ExitCode {
         cli::Command::Run(args) => commands::run::run(&args, color),
         cli::Command::Export(args) => commands::export::run(&args, color),
         cli::Command::Repl(args) => commands::repl::run(&args, color),
+        cli::Command::Serve(args) => serve::run(&args),
     };
     ExitCode::from(code)
 }
