@@ -15,7 +15,7 @@ import { fileURLToPath } from 'node:url';
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const require = createRequire(join(repo, 'web', 'package.json'));
 const { chromium } = require('playwright-core');
-const bin = process.argv[2] ?? process.env.ASMPLAN_BIN ?? join(repo, 'target', 'debug', 'asmplan');
+const bin = resolve(process.argv[2] ?? process.env.ASMPLAN_BIN ?? join(repo, 'target', 'debug', 'asmplan'));
 const out = process.env.OUT ?? join(repo, 'tests', 'web', 'out');
 const big = process.env.BIG_ASM; // optional: a large cell (genframes 250) for the diagnostics figure
 mkdirSync(out, { recursive: true });
@@ -43,16 +43,17 @@ const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
   args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
     '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    '--use-angle=swiftshader', '--enable-unsafe-swiftshader', `--user-data-dir=${mkdtempSync(join(tmpdir(), 'asmplan-chromium-'))}`],
-});
+    '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+}).catch((e) => { server.kill(); throw e; });
 const shot = (page, name) => page.screenshot({ path: join(out, `${name}.png`) });
 
 try {
   const page = await browser.newPage({ viewport: { width: 1500, height: 900 } });
   const errors = [];
+  globalThis.pageErrors = errors;
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.setDefaultTimeout(240_000);
+  page.setDefaultTimeout(Number(process.env.E2E_TIMEOUT_MS ?? 240_000));
 
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]');
@@ -160,6 +161,15 @@ try {
     console.log(`figure: diagnostics round trip for big.asm ${bms.toFixed(0)} ms`);
   }
   check(errors.length === 0, `no errors in the page's console (${errors.join(' | ')})`);
+} catch (e) {
+  const page = browser.contexts()[0]?.pages()[0];
+  if (page) {
+    console.log(`page errors: ${globalThis.pageErrors?.join(' | ')}`);
+    console.log(`status: ${await page.textContent('#status').catch(() => '?')}`);
+    console.log(`plan pane: ${(await page.innerHTML('#gantt').catch(() => '?')).slice(0, 400)}`);
+    await shot(page, 'error').catch(() => {});
+  }
+  throw e;
 } finally {
   await browser.close();
   server.kill();
