@@ -58,13 +58,14 @@ pub fn read_request(stream: &mut TcpStream) -> Result<Request, ReadError> {
             return Err(ReadError::Gone);
         }
         buf.extend_from_slice(&chunk[..n]);
-        if let Some(i) = find_head_end(&buf) {
-            break i;
-        }
-        if buf.len() > MAX_HEAD {
+        let end = find_head_end(&buf);
+        if end.unwrap_or(buf.len()) > MAX_HEAD {
             return Err(ReadError::TooLarge(format!(
                 "the request head is over {MAX_HEAD} bytes"
             )));
+        }
+        if let Some(i) = end {
+            break i;
         }
     };
     let mut headers = [httparse::EMPTY_HEADER; MAX_HEADERS];
