@@ -107,6 +107,7 @@ try {
   await page.click('#back');
 
   // Run and replay to the end.
+  await page.click('.tabs button[data-tab="cell"]');
   await page.selectOption('#speed', '16');
   await page.click('#run');
   await page.waitForFunction(() => window.__replay && window.__replay.end > 0 && !window.__replay.playing && window.__replay.t >= window.__replay.end - 1e-6, null, { timeout: 600_000 });
@@ -115,14 +116,19 @@ try {
   console.log(`figure: replay frame rate ${fps.toFixed(1)} frames/s (frame.asm at 16x, headless Chromium, software WebGL)`);
   check(rep.welds === 4, `four welds shown at the end (${rep.welds})`);
   check(await page.getAttribute('#verdict', 'data-verdict') === 'all_verified', 'the run verified every goal');
-  const drawn = await page.evaluate(() => {
-    const c = document.getElementById('cell-canvas');
+  // The canvas as the screen shows it (a WebGL canvas cannot be read back reliably), its
+  // pixels counted in the page: the share unlike the background and the number of colours.
+  const png = await page.locator('#cell-canvas').screenshot({ path: join(out, 'cell-canvas.png') });
+  const drawn = await page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
     const t = document.createElement('canvas');
-    t.width = c.width; t.height = c.height;
+    t.width = img.width; t.height = img.height;
     const g = t.getContext('2d');
-    g.drawImage(c, 0, 0);
+    g.drawImage(img, 0, 0);
     const d = g.getImageData(0, 0, t.width, t.height).data;
-    const bg = [d[0], d[1], d[2]];
+    const bg = [0xee, 0xf1, 0xf5];
     let differ = 0;
     const colours = new Set();
     for (let i = 0; i < d.length; i += 16) {
@@ -130,10 +136,9 @@ try {
       colours.add((d[i] >> 4) * 256 + (d[i + 1] >> 4) * 16 + (d[i + 2] >> 4));
     }
     return { share: differ / (d.length / 16), colours: colours.size };
-  });
+  }, png.toString('base64'));
   check(drawn.share > 0.05 && drawn.colours > 20, `the 3D canvas is drawn (${(drawn.share * 100).toFixed(1)}% non-background, ${drawn.colours} colours)`);
   await shot(page, 'cell-replay');
-  await page.locator('#cell-canvas').screenshot({ path: join(out, 'cell-canvas.png') });
 
   // Slip: the tube `bottom` slips out of the gripper; the failure shows at its step.
   const pickStep = await page.evaluate(() => {

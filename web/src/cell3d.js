@@ -147,7 +147,7 @@ export class Cell3D {
     }
     const cx = (lo[0] + hi[0]) / 2, cy = (lo[1] + hi[1]) / 2, span = Math.max(hi[0] - lo[0], hi[1] - lo[1]);
     this.controls.target.set(cx, cy, 0);
-    this.camera.position.set(cx + span * 0.55, cy - span * 0.95, span * 0.8);
+    this.camera.position.set(cx + span * 0.9, cy - span * 1.6, span * 1.3);
     this.ui.scrub.max = '1000';
     this.setTime(this.decoded.start);
     window.__replay = { frames: 0, seconds: 0, t: this.t, end: this.decoded.end, playing: false, welds: 0, failed: false };
