@@ -102,7 +102,10 @@ pub fn read(root: &Path, rel: &str) -> Result<String, (u16, String)> {
             format!("{rel}: over the file size limit of {MAX_FILE} bytes"),
         ));
     }
-    crate::pipeline::read(&path).map_err(|e| (404, e))
+    let bytes = std::fs::read(&path)
+        .map_err(|e| (404, format!("{rel}: {}", crate::pipeline::io_reason(&e))))?;
+    // As the CLI reads: invalid UTF-8 becomes U+FFFD, reported by `check` at its place.
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
 /// Save atomically: write `.NAME.asmplan-save-N` beside the target, sync, rename over it.
