@@ -48,6 +48,8 @@ pub enum Command {
     Completions(CompletionsArgs),
     /// Print the manual page (roff) on standard output.
     Man,
+    /// The workbench: a local web page to edit, check, plan and watch the cells of DIR.
+    Serve(crate::serve::ServeArgs),
 }
 
 #[derive(Args, Debug)]

@@ -9,6 +9,7 @@ mod out;
 mod pipeline;
 mod progress;
 mod repl;
+mod serve;
 
 use clap::Parser;
 use std::process::ExitCode;
@@ -51,6 +52,7 @@ fn main() -> ExitCode {
         cli::Command::Repl(args) => commands::repl::run(&args, color),
         cli::Command::Completions(args) => commands::completions::completions(&args),
         cli::Command::Man => commands::completions::man(),
+        cli::Command::Serve(args) => serve::run(&args),
     };
     ExitCode::from(out::finish(code))
 }

@@ -57,7 +57,7 @@ pub fn check_faults(scene: &stdlib::SceneSpec, faults: &[sim::Fault]) -> Result<
     for f in faults {
         let want = match f {
             sim::Fault::Slip(_) | sim::Fault::Missing(_) => stdlib::Kind::Tube,
-            sim::Fault::Moved(_) => stdlib::Kind::Fastener,
+            sim::Fault::Moved { .. } => stdlib::Kind::Fastener,
         };
         let of_kind = scene.objects.iter().filter(|o| o.kind == want);
         if !scene
