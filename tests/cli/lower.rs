@@ -18,8 +18,7 @@ fn s(p: &std::path::Path) -> &str {
 
 #[test]
 fn lower_prints_the_golden_script_of_an_example() {
-    // The golden script was made with Graphplan's plan (auto now answers with FF's).
-    let o = asmplan(&["lower", "examples/frame.asm", "--engine", "graphplan"]);
+    let o = asmplan(&["lower", "examples/frame.asm"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let golden =
         std::fs::read_to_string(root().join("stdlib/tests/golden/frame.rhai")).expect("golden");

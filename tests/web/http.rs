@@ -369,7 +369,11 @@ fn plan_and_lower_answer_as_the_cli() {
     );
     let v: Value = serde_json::from_str(&r.body).expect("json");
     assert_eq!(v["outcome"], "unsolvable", "{v}");
-    assert!(v["diagnostics"].as_array().is_some_and(|d| !d.is_empty()));
+    assert!(
+        v["error"]["diagnostics"]
+            .as_array()
+            .is_some_and(|d| !d.is_empty())
+    );
     assert_eq!(r.header("x-asmplan-exit").as_deref(), Some("3"));
     let r = s.post(
         "/api/lower",
@@ -391,7 +395,12 @@ fn run_replays_and_reports_faults() {
     let v: Value = serde_json::from_str(&r.body).expect("json");
     assert_eq!(v["run"]["verdict"], "all_verified", "{}", v["stderr"]);
     assert_eq!(v["run"]["welds"].as_array().map(Vec::len), Some(4));
-    assert!(v["trace"].as_array().is_some_and(|t| t.len() >= 8));
+    assert_eq!(v["trace"]["format"], "asmplan-trace");
+    assert!(
+        v["trace"]["frames"]
+            .as_array()
+            .is_some_and(|t| t.len() >= 30)
+    );
     assert!(
         v["run"]["sketch"]["tubes"]
             .as_array()
@@ -418,7 +427,9 @@ fn run_replays_and_reports_faults() {
         "/api/run",
         &serde_json::json!({"path": "examples/frame.asm", "text": FRAME, "faults": ["wobble:bottom"]}),
     );
-    assert_eq!(r.status, 422, "the CLI's own refusal");
+    // The CLI's own refusal: a usage error, as JSON (exit 2).
+    let v: Value = serde_json::from_str(&r.body).expect("json");
+    assert_eq!(v["exit"], 2, "{}", r.body);
 }
 
 #[test]

@@ -64,7 +64,7 @@ export function renderPlan(root, plan, lowered, { onAction, onGoal }) {
     proof.textContent = `no plan: ${plan.reason}`;
     proof.classList.add('bad');
     const box = el('div', { class: 'why', id: 'no-plan' });
-    for (const d of plan.diagnostics ?? []) {
+    for (const d of (plan.diagnostics?.length ? plan.diagnostics : plan.error?.diagnostics) ?? []) {
       box.append(el('button', { class: 'goal-why', line: String(d.line), onclick: () => onGoal(d) },
         `${d.file}:${d.line}:${d.column} ${d.code}: ${d.message}${d.hint ? ` (hint: ${d.hint})` : ''}`));
     }

@@ -1,15 +1,9 @@
 // The one place that knows the motion trace's format (`asmplan run --trace`): it turns a run's
-// trace and report into frames for the replay. Today's trace is one frame per plan step end
-// ({time, step, tubes: [{name, centre, rotation}], arms: [[six joint angles]]}, steps 0-based);
-// the replay interpolates between frames, so a denser trace only makes it truer.
+// trace and report into frames for the replay: the sim's 30 Hz `asmplan-trace` (docs/sim.md),
+// steps 1-based like the run report; the replay interpolates between frames.
 
 export function decodeTrace(trace, report) {
-  const frames = (Array.isArray(trace) ? trace : (trace?.frames ?? [])).map((f) => ({
-    t: f.time,
-    step: f.step == null ? null : f.step + 1, // shown 1-based
-    tubes: new Map((f.tubes ?? []).map((p) => [p.name, { p: p.centre, q: p.rotation }])),
-    arms: f.arms ?? [],
-  }));
+  const frames = framesOf(trace);
   frames.sort((a, b) => a.t - b.t);
   const end = Math.max(frames.length ? frames[frames.length - 1].t : 0, report?.failure?.time ?? 0);
   // When each weld was made: the end of the weld command of its step, else that step's last frame.
@@ -20,15 +14,26 @@ export function decodeTrace(trace, report) {
       ?? rec?.commands?.find((c) => c.call.includes('weld'));
     if (cmd) t = cmd.end;
     if (t == null) {
-      const last = frames.filter((f) => f.step === (w.step == null ? null : w.step + 1)).pop();
+      const last = frames.filter((f) => f.step === w.step).pop();
       t = last ? last.t : end;
     }
-    return { a: w.a, b: w.b, point: w.point, t, step: w.step == null ? null : w.step + 1 };
+    return { a: w.a, b: w.b, point: w.point, t, step: w.step };
   });
-  const failure = report?.failure
-    ? { ...report.failure, step: report.failure.step == null ? null : report.failure.step + 1 }
-    : null;
+  const failure = report?.failure ? { ...report.failure } : null;
   return { frames, start: frames.length ? frames[0].t : 0, end, welds, failure };
+}
+
+// The sim's motion trace (`asmplan-trace`, docs/sim.md): `moving` names the bodies whose poses
+// each frame lists ([x, y, z, qx, qy, qz, qw]); steps are 1-based, as in every output.
+function framesOf(trace) {
+  if (trace?.format !== 'asmplan-trace') return [];
+  const names = (trace.moving ?? []).map((id) => trace.bodies?.[id]?.object);
+  return (trace.frames ?? []).map((f) => ({
+    t: f.t,
+    step: f.step ?? null,
+    tubes: new Map((f.poses ?? []).map((p, i) => [names[i], { p: p.slice(0, 3), q: p.slice(3, 7) }])),
+    arms: f.joints ?? [],
+  }));
 }
 
 const lerp = (a, b, u) => a + (b - a) * u;
