@@ -42,13 +42,15 @@ export function renderPlan(root, plan, lowered, { onAction, onGoal }) {
     const robots = robotsOf(lowered);
     const lanes = robots.length ? [...robots] : [];
     const laneOf = (a) => a.args.find((x) => robots.includes(x)) ?? '(cell)';
-    for (const s of plan.steps) for (const a of s) { const l = laneOf(a); if (!lanes.includes(l)) lanes.push(l); }
+    // Steps as the CLI's plan JSON gives them: [{step, actions: [...]}], 1-based.
+    const steps = plan.steps.map((s) => (Array.isArray(s) ? s : (s.actions ?? [])));
+    for (const s of steps) for (const a of s) { const l = laneOf(a); if (!lanes.includes(l)) lanes.push(l); }
     const grid = el('div', { class: 'gantt', id: 'gantt-grid', style: `grid-template-columns: 7em repeat(${plan.n_steps}, minmax(9em, 1fr))` });
     grid.append(el('div', { class: 'corner' }, 'robot \\ step'));
-    plan.steps.forEach((_, i) => grid.append(el('div', { class: 'step-head' }, String(i + 1))));
+    steps.forEach((_, i) => grid.append(el('div', { class: 'step-head' }, String(i + 1))));
     for (const lane of lanes) {
       grid.append(el('div', { class: 'lane-name' }, lane));
-      plan.steps.forEach((s, i) => {
+      steps.forEach((s, i) => {
         const cell = el('div', { class: 'cell' });
         for (const a of s.filter((a) => laneOf(a) === lane)) {
           cell.append(el('button', {
