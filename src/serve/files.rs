@@ -3,7 +3,6 @@
 //! inside DIR; saves are atomic (a temporary file beside the target, then a rename) and never
 //! go through a symlink. Listing walks DIR without following symlinks.
 
-use std::io::Write;
 use std::path::{Component, Path, PathBuf};
 
 /// Files larger than this are neither read nor written.
@@ -117,40 +116,10 @@ pub fn save(root: &Path, rel: &str, text: &str) -> Result<(), (u16, String)> {
         ));
     }
     let target = confine(root, rel, false).map_err(|e| (403, e))?;
-    let dir = target
-        .parent()
-        .ok_or((403, format!("{rel:?} has no folder")))?;
-    let name = target
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let io = |e: std::io::Error| {
-        (
-            500,
-            format!("cannot save {rel}: {}", crate::pipeline::io_reason(&e)),
-        )
-    };
-    let mut n = 0u32;
-    let (tmp, mut file) = loop {
-        let tmp = dir.join(format!(".{name}.asmplan-save-{}-{n}", std::process::id()));
-        match std::fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(&tmp)
-        {
-            Ok(f) => break (tmp, f),
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && n < 100 => n += 1,
-            Err(e) => return Err(io(e)),
-        }
-    };
-    let written = file
-        .write_all(text.as_bytes())
-        .and_then(|()| file.sync_all());
-    drop(file);
-    if let Err(e) = written.and_then(|()| std::fs::rename(&tmp, &target)) {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(io(e));
-    }
+    // The CLI's atomic write: a synced temporary file beside the target, renamed into place.
+    crate::pipeline::stage(&target, text.as_bytes())
+        .and_then(crate::pipeline::Staged::commit)
+        .map_err(|f| (500, format!("cannot save {rel}: {f}")))?;
     Ok(())
 }
 
