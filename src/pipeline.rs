@@ -90,17 +90,18 @@ pub struct Compiled {
 /// Compile one input. `Err` is an IO problem (already a readable message).
 pub fn compile(input: &Input) -> Result<Compiled, String> {
     let mut db = SourceDb::new();
-    let (program, mut diagnostics) = match input {
+    let (program, partial, mut diagnostics) = match input {
         Input::Asm(path) => {
             let text = read(path)?;
             let file = db.add(path.display().to_string(), text);
             let c = lang::compile(&mut db, file, stdlib::prelude_sources());
-            (c.program, c.diagnostics)
+            (c.program, c.partial, c.diagnostics)
         }
         Input::Pddl { domain, problem } => {
             let d = db.add(domain.display().to_string(), read(domain)?);
             let p = db.add(problem.display().to_string(), read(problem)?);
-            lang::pddl::read(&db, d, p)
+            let (program, diagnostics) = lang::pddl::read(&db, d, p);
+            (program, None, diagnostics)
         }
     };
     let mut program = program;
@@ -110,6 +111,11 @@ pub fn compile(input: &Input) -> Result<Compiled, String> {
             program = None;
         }
         diagnostics.extend(more);
+    } else if let Some(p) = &partial {
+        // The file has errors already: its `do` blocks' errors belong in the same report
+        // (warnings about a half-checked problem would only mislead).
+        let more = stdlib::check_do_blocks(p);
+        diagnostics.extend(more.into_iter().filter(lang::Diagnostic::is_error));
     }
     Ok(Compiled {
         db,

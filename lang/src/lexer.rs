@@ -140,6 +140,7 @@ pub fn lex(file: FileId, text: &str) -> Lexed<'_> {
         open: Vec::new(),
         delimiter_trouble: None,
         misindented: None,
+        stray: None,
         line_starts: std::iter::once(0)
             .chain(
                 text.bytes()
@@ -171,6 +172,9 @@ struct Lexer<'src> {
     line_starts: Vec<usize>,
     /// The first `{ … }` pair whose `}` starts a line indented unlike the `{`'s line.
     misindented: Option<(usize, usize)>,
+    /// The last closer-with-nothing-open error: its index, how many closers it covers, and
+    /// the token count then (a token since ends the run).
+    stray: Option<(usize, usize, usize)>,
 }
 
 /// How far `mismatches_ahead` looks: a constant, so hostile input stays linear.
@@ -540,6 +544,18 @@ impl<'src> Lexer<'src> {
                 }
             }
             None => {
+                // Closers with nothing open and no token between are one mistake, one error.
+                let here = self.span(at, at + 1);
+                if let Some((i, n, tokens)) = self.stray
+                    && tokens == self.tokens.len()
+                    && i + 1 == self.diagnostics.len()
+                    && let Some(d) = self.diagnostics.get_mut(i)
+                {
+                    d.primary.span = d.primary.span.to(here);
+                    d.message = format!("{} unexpected closing brackets: nothing is open", n + 1);
+                    self.stray = Some((i, n + 1, tokens));
+                    return;
+                }
                 self.diagnostics.push(
                     Diagnostic::error(
                         "E0106",
@@ -549,6 +565,7 @@ impl<'src> Lexer<'src> {
                     .with_label("no matching opening bracket")
                     .with_hint("remove it, or add the opening bracket it belongs to"),
                 );
+                self.stray = Some((self.diagnostics.len() - 1, 1, self.tokens.len()));
             }
         }
     }

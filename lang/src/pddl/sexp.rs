@@ -90,7 +90,10 @@ struct Frame {
 pub fn parse(toks: &[(Tok, Span)], eof: Span, diags: &mut Vec<Diagnostic>) -> Vec<Sexp> {
     let mut top = Vec::new();
     let mut stack: Vec<Frame> = Vec::new();
+    // The diagnostic of the stray `)` just before this token, and how many it covers.
+    let mut stray_run: Option<(usize, usize)> = None;
     for (i, (tok, span)) in toks.iter().enumerate() {
+        let run = stray_run.take();
         match tok {
             Tok::Open => {
                 let next = match toks.get(i + 1) {
@@ -139,12 +142,21 @@ pub fn parse(toks: &[(Tok, Span)], eof: Span, diags: &mut Vec<Diagnostic>) -> Ve
                 });
             }
             Tok::Close => {
-                if stack.is_empty() {
+                // A run of stray `)` is one mistake: one error covering the run.
+                if stack.is_empty()
+                    && let Some((i, n)) = run
+                    && let Some(d) = diags.get_mut(i)
+                {
+                    d.primary.span = d.primary.span.to(*span);
+                    d.message = format!("{} unexpected `)`", n + 1);
+                    stray_run = Some((i, n + 1));
+                } else if stack.is_empty() {
                     diags.push(
                         Diagnostic::error("E0403", "unexpected `)`", *span)
                             .with_label("nothing to close here")
                             .with_hint("remove it, or look for a `)` too many just before"),
                     );
+                    stray_run = Some((diags.len() - 1, 1));
                 } else {
                     close(&mut stack, &mut top, *span);
                 }
@@ -228,5 +240,14 @@ mod tests {
         let codes: Vec<_> = diags.iter().map(|d| d.code).collect();
         assert_eq!(codes, vec!["E0403", "E0402"]);
         assert_eq!(diags[1].primary.span.start, 5);
+    }
+
+    #[test]
+    fn a_run_of_stray_closes_is_one_error() {
+        let (_, diags) = read(") ) ))(a) )");
+        let codes: Vec<_> = diags.iter().map(|d| d.code).collect();
+        assert_eq!(codes, vec!["E0403", "E0403"]);
+        assert_eq!(diags[0].primary.span.range(), 0..5);
+        assert!(diags[0].message.starts_with("4 "), "{}", diags[0].message);
     }
 }
