@@ -247,7 +247,7 @@ mod tests {
         let (_, diags) = read(") ) ))(a) )");
         let codes: Vec<_> = diags.iter().map(|d| d.code).collect();
         assert_eq!(codes, vec!["E0403", "E0403"]);
-        assert_eq!(diags[0].primary.span.range(), 0..5);
+        assert_eq!(diags[0].primary.span.range(), 0..6);
         assert!(diags[0].message.starts_with("4 "), "{}", diags[0].message);
     }
 }
