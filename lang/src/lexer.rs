@@ -178,7 +178,7 @@ struct Lexer<'src> {
 }
 
 /// How far `mismatches_ahead` looks: a constant, so hostile input stays linear.
-const LOOKAHEAD: usize = 4096;
+const LOOKAHEAD: usize = 512;
 
 /// Whether every bracket token is closed by its own kind, in order.
 fn balanced(tokens: &[(Token<'_>, SimpleSpan)]) -> bool {
