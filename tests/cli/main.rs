@@ -2,6 +2,7 @@
 
 mod check;
 mod examples;
+mod hostile;
 mod lower;
 mod pddl;
 mod plan;
