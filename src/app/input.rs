@@ -50,16 +50,17 @@ pub struct Compiled {
 /// Compile one input (never fails: errors are diagnostics).
 pub fn compile(input: &Input) -> Compiled {
     let mut db = SourceDb::new();
-    let (program, mut diagnostics) = match input {
+    let (program, partial, mut diagnostics) = match input {
         Input::Asm(s) => {
             let file = db.add(s.name.clone(), s.text.clone());
             let c = lang::compile(&mut db, file, stdlib::prelude_sources());
-            (c.program, c.diagnostics)
+            (c.program, c.partial, c.diagnostics)
         }
         Input::Pddl { domain, problem } => {
             let d = db.add(domain.name.clone(), domain.text.clone());
             let p = db.add(problem.name.clone(), problem.text.clone());
-            lang::pddl::read(&db, d, p)
+            let (program, diagnostics) = lang::pddl::read(&db, d, p);
+            (program, None, diagnostics)
         }
     };
     let mut program = program;
@@ -69,6 +70,11 @@ pub fn compile(input: &Input) -> Compiled {
             program = None;
         }
         diagnostics.extend(more);
+    } else if let Some(p) = &partial {
+        // The file has errors already: its `do` blocks' errors belong in the same report
+        // (warnings about a half-checked problem would only mislead).
+        let more = stdlib::check_do_blocks(p);
+        diagnostics.extend(more.into_iter().filter(lang::Diagnostic::is_error));
     }
     Compiled {
         db,

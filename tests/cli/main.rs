@@ -3,6 +3,7 @@
 mod check;
 mod examples;
 mod exit_codes;
+mod hostile;
 mod io;
 mod json;
 mod lower;
