@@ -687,3 +687,38 @@ fn the_shared_tray_two_arm_runs_are_byte_identical() {
     assert_eq!(a.to_json(), b.to_json());
     assert_eq!(a.trace_json(), b.trace_json());
 }
+
+/// Arm self-contact between non-adjacent links: the arm's own joints swept through folded
+/// poses (elbow bent back, wrist pitched towards the upper arm) until a link other than its
+/// neighbour touches; the watchdog names it as a self-collision of that arm. The arm standing
+/// still at home is not one.
+#[test]
+fn arm_self_contact_between_non_adjacent_links_is_refused() {
+    let ex = demo::frame();
+    let mut cell = sim::Cell::new(&ex.spec, SimConfig::default()).expect("cell");
+    for _ in 0..10 {
+        assert_eq!(cell.tick(), Ok(()), "the arm at home touches nothing");
+    }
+    let home = cell.arms[0].joints;
+    let mut found = None;
+    'sweep: for elbow in [100.0_f64, 115.0, 130.0, 145.0, 156.0] {
+        for wrist in [-120.0_f64, -90.0, -60.0, 60.0, 90.0, 120.0] {
+            let mut q = home;
+            q[1] = 60f64.to_radians();
+            q[2] = elbow.to_radians();
+            q[4] = wrist.to_radians();
+            cell.arms[0].joints = q;
+            for _ in 0..2 {
+                if let Err(e) = cell.tick() {
+                    found = Some((elbow, wrist, e));
+                    break 'sweep;
+                }
+            }
+        }
+    }
+    let (elbow, wrist, e) = found.expect("some folded pose touches the arm's own links");
+    assert!(
+        e.starts_with("self-collision: ") && e.matches("of `arm`").count() == 2,
+        "elbow {elbow}°, wrist {wrist}°: {e}"
+    );
+}

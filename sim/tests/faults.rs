@@ -138,3 +138,29 @@ fn welding_tubes_that_do_not_touch_fails() {
     assert!(command.starts_with("weld"), "{command}");
     assert!(reason.contains("`tube2` lies loose in `tray`"), "{reason}");
 }
+
+/// The documented limit (docs/sim.md, "What `moved:F:DX,0` misses"): the cradle has no axial
+/// stop, so a fastener moved 2 mm along its own axis leaves the tube where the program released
+/// it and the weld gap as designed: verified. Past 3 mm the weld is refused, but by the clamp
+/// test (the tube's centre within 3 mm of the fastener's in plan), not by an opened gap. If an
+/// axial stop is ever modelled, this test must change: the gap would open by DX.
+#[test]
+fn moved_along_the_axis_is_missed_up_to_3_mm_without_an_axial_stop() {
+    let moved = |along| Fault::Moved {
+        fastener: "f1".into(),
+        along,
+        across: 0.0,
+    };
+    let r = run_with("corner", vec![moved(2.0)]);
+    assert_eq!(r.verdict, Verdict::AllVerified, "{}", r.human());
+    let w = r.welds.first().expect("welded");
+    assert!(w.gap.abs() < 0.5, "the designed gap, not 2 mm: {}", w.gap);
+    let r = run_with("corner", vec![moved(5.0)]);
+    let (step, _, reason) = failure(&r);
+    assert_eq!(step, Some(2), "at the weld: {reason}");
+    assert!(
+        reason.contains("`tube1` is not held by a closed clamp")
+            && reason.contains("`f1` was displaced 5 mm along its axis"),
+        "{reason}"
+    );
+}

@@ -111,3 +111,27 @@ fn missing_geometry_is_named() {
     assert!(err.contains("robot `arm` needs `reach"), "{err}");
     assert!(err.contains("fastener `f2` needs `angle"), "{err}");
 }
+
+/// Two runs of the same input give byte-identical `--json` reports and `--trace` files
+/// (fixed time step, no wall clock in either).
+#[test]
+fn two_runs_give_byte_identical_json_and_traces() {
+    let dir = scratch("identical");
+    let outs: Vec<(Vec<u8>, Vec<u8>)> = (0..2)
+        .map(|k| {
+            let trace = dir.join(format!("tee{k}.json"));
+            let o = asmplan(&[
+                "run",
+                "examples/tee.asm",
+                "--json",
+                "--trace",
+                trace.to_str().expect("utf-8"),
+            ]);
+            assert_eq!(code(&o), 0, "{}", stderr(&o));
+            (o.stdout, std::fs::read(&trace).expect("trace written"))
+        })
+        .collect();
+    assert!(outs[0].0 == outs[1].0, "the --json reports differ");
+    assert!(outs[0].1 == outs[1].1, "the traces differ");
+    assert!(outs[0].1.len() > 10_000, "a trace with frames");
+}
