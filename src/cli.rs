@@ -177,6 +177,10 @@ pub struct RunArgs {
     /// its axis and DY mm across; default 0,30).
     #[arg(long)]
     pub fault: Vec<String>,
+    /// When a step fails: observe the cell, plan again from what is there and carry on, at
+    /// most N times (default 3; each replan under the planner's limits).
+    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "3", require_equals = true)]
+    pub replan: Option<usize>,
     /// Overwrite output files (or write through symlinks) if they exist.
     #[arg(long)]
     pub force: bool,

@@ -103,6 +103,14 @@ pub struct Cell {
     pub(crate) slip_armed: Vec<usize>,
     /// Welds that are multibody joints (tube indices).
     pub(crate) joined: Vec<(usize, usize)>,
+    /// Added to a program's 0-based step numbers: a repaired plan's steps follow the steps
+    /// already run on this cell (`asmplan run --replan`).
+    pub step_base: usize,
+    /// Per arm: the place and grip pose of its last pick (where a recovery puts a tube back).
+    pub(crate) origins: std::collections::BTreeMap<usize, (stdlib::Handle, PlanPose)>,
+    /// Per tube: where an observation saw it lying in a container (a repaired plan picks it
+    /// there, not at its slot as first laid out).
+    pub(crate) seen: std::collections::BTreeMap<usize, (stdlib::Handle, PlanPose)>,
 }
 
 fn iso_xy(x: f64, y: f64, z: f64, yaw: f64) -> Isometry3<f64> {
@@ -165,6 +173,9 @@ impl Cell {
             poisoned: false,
             slip_armed: Vec::new(),
             joined: Vec::new(),
+            step_base: 0,
+            origins: std::collections::BTreeMap::new(),
+            seen: std::collections::BTreeMap::new(),
         };
         cell.build_static();
         cell.build_clamps();

@@ -100,7 +100,8 @@ impl Cell {
         worst
     }
 
-    /// A tube set at `target` must not overlap any other tube or any fixture but its own.
+    /// A tube set at `target` must not overlap any other tube or any fixture (its own
+    /// included, as it stands: an open clamp's jaws and rails leave its seat clear).
     fn check_destination(&self, ti: usize, place: Handle, target: &PlanPose) -> Result<(), String> {
         let Some(c) = self.tubes[ti].collider else {
             return Ok(());
@@ -108,7 +109,6 @@ impl Cell {
         let Some(col) = self.phys.world.colliders.get(c) else {
             return Ok(());
         };
-        let own = self.clamp_index(place).map(|k| k as u32);
         let own_tray = self
             .layout
             .containers
@@ -153,7 +153,9 @@ impl Cell {
         };
         let hit = self.overlaps_at(col.shape(), &pose, |p| match p {
             Part::Tube(k) => k as usize == ti || in_fastener(k as usize),
-            Part::Pad(k) | Part::Jaw(k) => Some(k) == own,
+            // Its own fixture too, as it physically stands (open): a displaced fastener's
+            // rails or jaws in the way are found before the tube is lowered onto them.
+            Part::Pad(_) | Part::Jaw(_) => false,
             Part::Tray(k) => Some(k) == own_tray,
             Part::Table => own_tray.is_some(),
             Part::Link(..) | Part::Finger(..) => true,
@@ -192,6 +194,8 @@ impl Cell {
         }
         self.check_destination(ti, to, &dst_tube)?;
         let (src, dst) = self.grip_points(arm, ti, &src_tube, &dst_tube);
+        self.origins.insert(arm, (from, src));
+        self.seen.remove(&ti);
         let src_travel = Cell::travel(&src);
         let lift = Cell::above(&src, APPROACH.min(src_travel.at.z - src.centre[2]));
         let path = [

@@ -12,8 +12,10 @@ pub mod judge;
 pub mod kinematics;
 pub mod layout;
 pub mod motion;
+pub mod observe;
 mod ops;
 pub mod physics;
+mod recover;
 pub mod report;
 mod robot;
 mod script;
@@ -26,8 +28,9 @@ pub use cell::Cell;
 pub use config::{Fault, SimConfig};
 pub use demo::run_calls;
 pub use error::SetupError;
+pub use observe::{OBSERVED_PREDS, Observation, Seen};
 pub use report::{Report, Verdict};
-pub use script::{run, run_script};
+pub use script::{Stopped, run, run_on, run_script};
 
 /// Build the cell of `spec`, make `calls` in order, judge and report.
 pub fn run_calls_in(

@@ -191,6 +191,7 @@ impl Cell {
             let actual = from_pose(self.phys.world.bodies[body].position());
             let off = (actual.translation.vector - expected.translation.vector).norm();
             if off > SLIP_LIMIT {
+                self.blame = Some(ai);
                 let me = Part::Tube(g.tube as u32);
                 let pushers: Vec<String> = self
                     .phys

@@ -57,6 +57,11 @@ impl Cell {
     /// Where the program believes tube `ti` lies when it is in place `place`.
     pub(crate) fn believed_pose(&self, ti: usize, place: Handle) -> Result<PlanPose, String> {
         let t = &self.tubes[ti].geom;
+        if let Some((h, p)) = self.seen.get(&ti)
+            && *h == place
+        {
+            return Ok(*p);
+        }
         if let Some(f) = self.layout.fastener(place) {
             return Ok(Layout::seat_pose(f, t.radius));
         }

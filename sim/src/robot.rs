@@ -254,7 +254,7 @@ impl Robot for Cell {
     }
 
     fn begin_step(&mut self, step: usize) -> RobotResult {
-        self.step = Some(step);
+        self.step = Some(self.step_base + step);
         self.track = None;
         self.pending.clear();
         let _ = self.rules.begin_step(step);
@@ -273,7 +273,7 @@ impl Robot for Cell {
     fn end_step(&mut self, step: usize) -> RobotResult {
         let tracks = std::mem::take(&mut self.pending);
         if self.failure.is_none() {
-            self.step = Some(step);
+            self.step = Some(self.step_base + step);
             let _ = self.run_guarded(tracks);
         }
         if self.failure.is_none() {

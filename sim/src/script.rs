@@ -14,11 +14,33 @@ pub fn run(script: &str, scene: &SceneSpec, config: SimConfig) -> Result<Report,
     stdlib::compile(script, &limits)
         .map_err(|e| SetupError::one(format!("the robot program does not compile: {e}")))?;
     let mut cell = Cell::new(scene, config)?;
-    let outcome = stdlib::run(script, &mut cell, scene, &limits);
+    let stopped = run_on(&mut cell, script, scene);
     let cell_failed = cell.failure.is_some();
     let mut report = cell.finish();
-    if let Err(e) = outcome {
-        if !cell_failed && e.kind != ErrorKind::Robot {
+    if let Some(s) = stopped {
+        s.apply(&mut report, cell_failed);
+    }
+    Ok(report)
+}
+
+/// Why a program stopped before its end.
+#[derive(Clone, Debug)]
+pub struct Stopped {
+    pub error: stdlib::RuntimeError,
+    /// The script line of the failing plan action's call (map it with the source map).
+    pub script_line: Option<usize>,
+}
+
+impl Stopped {
+    /// A stop that is not the robot's failure (a bad argument, a limit): the program's own.
+    pub fn is_script_error(&self) -> bool {
+        self.error.kind != ErrorKind::Robot
+    }
+
+    /// Put the stop into the report: a script error becomes the failure when the cell had none.
+    pub fn apply(&self, report: &mut Report, cell_failed: bool) {
+        let e = &self.error;
+        if !cell_failed && self.is_script_error() {
             report.failure = Some(Failure {
                 step: e.step,
                 command: match e.line {
@@ -32,22 +54,33 @@ pub fn run(script: &str, scene: &SceneSpec, config: SimConfig) -> Result<Report,
             report.verdict = Verdict::ExecutionFailed;
         }
         report.script_error = Some(e.to_string());
-        report.script_line = e.call_line.or(e.line);
-        // Tracks run at `end_step`: the failing call is the op in the failing robot's track.
-        let map = stdlib::SourceMap::from_script(script);
-        let at_barrier = report
-            .script_line
-            .and_then(|l| map.origin(l))
-            .is_none_or(|o| matches!(o, stdlib::Origin::Barrier { .. }));
-        if let Some(f) = &report.failure
-            && at_barrier
-            && let (Some(step), Some(robot)) = (f.step, &f.robot)
-            && let Some(line) = op_line(&map, step, robot)
-        {
-            report.script_line = Some(line);
-        }
+        report.script_line = self.script_line;
     }
-    Ok(report)
+}
+
+/// Run `script` on a cell as it stands (a fresh one, or one a failed program left and
+/// `Cell::recover` cleared), without judging: `None` when the program ran to its end.
+/// Its steps are numbered from `cell.step_base`.
+pub fn run_on(cell: &mut Cell, script: &str, scene: &SceneSpec) -> Option<Stopped> {
+    let limits = Limits::default();
+    let e = stdlib::run(script, cell, scene, &limits).err()?;
+    let mut script_line = e.call_line.or(e.line);
+    // Tracks run at `end_step`: the failing call is the op in the failing robot's track.
+    let map = stdlib::SourceMap::from_script(script);
+    let at_barrier = script_line
+        .and_then(|l| map.origin(l))
+        .is_none_or(|o| matches!(o, stdlib::Origin::Barrier { .. }));
+    if let Some(f) = &cell.failure
+        && at_barrier
+        && let (Some(step), Some(robot)) = (f.step, &f.robot)
+        && let Some(line) = op_line(&map, step.saturating_sub(cell.step_base), robot)
+    {
+        script_line = Some(line);
+    }
+    Some(Stopped {
+        error: e,
+        script_line,
+    })
 }
 
 /// The script line of the action call in `robot`'s track of plan step `step` (0-based).

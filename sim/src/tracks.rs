@@ -331,7 +331,7 @@ impl Cell {
         Ok(())
     }
 
-    fn start_record(&mut self, call: &str) -> usize {
+    pub(crate) fn start_record(&mut self, call: &str) -> usize {
         let time = self.time;
         let rec = self.record_mut();
         rec.commands.push(CommandRecord {

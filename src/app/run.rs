@@ -1,6 +1,10 @@
 //! Use case `run`: plan (or take a plan file), validate, lower and simulate in the physics
 //! sandbox; the report with its steps counted from 1, and a failed execution mapped back to
 //! the `.asm` action whose program failed (E0801, moved here from `commands/run.rs`).
+//! With `--replan[=N]` (`run_replanning`), a failed step is observed, replanned from and run
+//! on (`replan`).
+
+pub mod replan;
 
 use super::failure::Failure;
 use super::input::{Input, Source};
@@ -17,6 +21,10 @@ pub struct Ran {
     pub report: sim::Report,
     /// The input's name as shown.
     pub name: String,
+    /// The cell's number of the first step of `lowered`'s plan (non-zero after a replan).
+    pub step_base: usize,
+    /// With `--replan`: every program run on the cell and how the loop ended.
+    pub replan: Option<replan::Log>,
 }
 
 /// `run`: everything up to the physics report.
@@ -48,6 +56,110 @@ pub fn simulate(
         lowered,
         report,
         name,
+        step_base: 0,
+        replan: None,
+    })
+}
+
+/// `run --replan[=N]`: plan, lower and simulate; on a failed step, recover, observe, plan
+/// again from the observed state and run the repaired plan on the same cell, at most
+/// `max_replans` times (`replan`). The report judges the whole run.
+pub fn run_replanning(
+    input: &Input,
+    opts: &PlanOptions,
+    plan_file: Option<&Source>,
+    faults: &[sim::Fault],
+    max_replans: usize,
+    progress: &dyn Progress,
+) -> Result<Ran, Failure> {
+    let lowered = lower_solved(solve(input, opts, plan_file, progress)?, progress)?;
+    simulate_replanning(lowered, input.name(), faults, max_replans, opts, progress)
+}
+
+/// `simulate` with the loop of `run_replanning` (the REPL's `:run --replan`); `opts` are the
+/// planner's options for each replan.
+pub fn simulate_replanning(
+    mut lowered: Lowered,
+    name: &str,
+    faults: &[sim::Fault],
+    max_replans: usize,
+    opts: &PlanOptions,
+    progress: &dyn Progress,
+) -> Result<Ran, Failure> {
+    check_faults(&lowered.program.scene, faults)?;
+    progress.phase(Phase::Simulating);
+    let name = name.to_string();
+    let config = sim::SimConfig::default().with_faults(faults.to_vec());
+    let scene = lowered.program.scene.clone();
+    let unusable = |e: String| Failure::Unusable(format!("{name}: cannot simulate: {e}"));
+    stdlib::compile(&lowered.program.script, &stdlib::Limits::default())
+        .map_err(|e| unusable(format!("the robot program does not compile: {e}")))?;
+    let mut cell = sim::Cell::new(&scene, config).map_err(|e| unusable(e.to_string()))?;
+    let mut attempts: Vec<replan::Attempt> = Vec::new();
+    let mut base = 0;
+    let (stop, stopped) = loop {
+        cell.step_base = base;
+        progress.phase(Phase::Simulating);
+        let stopped = sim::run_on(&mut cell, &lowered.program.script, &lowered.program.scene);
+        let failure = cell.failure.clone();
+        let mut attempt = replan::Attempt {
+            lowered: lowered.clone(),
+            step_base: base,
+            failure: failure.clone(),
+            script_line: stopped.as_ref().and_then(|s| s.script_line),
+            repair: None,
+        };
+        let Some(f) = failure else {
+            attempts.push(attempt);
+            break (None, stopped);
+        };
+        if attempts.len() >= max_replans {
+            attempts.push(attempt);
+            break (Some(replan::Stop::Limit(max_replans)), stopped);
+        }
+        let transient = f.step.is_some_and(|s| cell.transient_fault_in(s));
+        let recovery = match cell.recover() {
+            Ok(r) => r,
+            Err(e) => {
+                attempts.push(attempt);
+                break (Some(replan::Stop::Recovery(e)), None);
+            }
+        };
+        let (repair, next) = replan::replan(&cell, &attempt, recovery, transient, opts, progress)?;
+        attempt.repair = Some(repair);
+        attempts.push(attempt);
+        match next {
+            Ok(l) => {
+                base = f
+                    .step
+                    .map_or(base + lowered.solved.plan.steps.len(), |s| s + 1);
+                lowered = l;
+            }
+            Err(stop) => {
+                // The run ends failed, at the failure that could not be repaired.
+                cell.failure = Some(f);
+                break (Some(stop), stopped);
+            }
+        }
+    };
+    let cell_failed = cell.failure.is_some();
+    let mut report = cell.finish();
+    if let Some(s) = stopped {
+        s.apply(&mut report, cell_failed);
+    }
+    let step_base = attempts.last().map_or(0, |a| a.step_base);
+    Ok(Ran {
+        lowered: attempts
+            .last()
+            .map_or(lowered.clone(), |a| a.lowered.clone()),
+        report,
+        name,
+        step_base,
+        replan: Some(replan::Log {
+            max: max_replans,
+            attempts,
+            stop,
+        }),
     })
 }
 
@@ -104,7 +216,8 @@ impl Ran {
                 report: Some(self.report_json()),
             });
         };
-        let action = f.step.and_then(|s| plan.steps.get(s)).map(|ops| {
+        let local = f.step.and_then(|s| s.checked_sub(self.step_base));
+        let action = local.and_then(|s| plan.steps.get(s)).map(|ops| {
             ops.iter()
                 .map(|&o| {
                     let op = task.op(o);
@@ -119,7 +232,7 @@ impl Ran {
                 .collect::<Vec<_>>()
                 .join(" ")
         });
-        let message = match action {
+        let mut message = match action {
             Some(a) => format!(
                 "{name}: execution failed in plan step {} {a}: {}",
                 f.step.map_or(0, |s| s + 1),
@@ -127,6 +240,32 @@ impl Ran {
             ),
             None => format!("{name}: execution failed at {}: {}", f.command, f.reason),
         };
+        let mut context = Vec::new();
+        if let Some(log) = &self.replan {
+            if let Some(stop) = log
+                .stop
+                .as_ref()
+                .filter(|s| !matches!(s, replan::Stop::Recovery(_)))
+            {
+                message = format!("{message}; {}", stop.text());
+                if let replan::Stop::NoPlan {
+                    diagnostic: Some(d),
+                    ..
+                } = stop
+                {
+                    return Some(Failure::Exec {
+                        message,
+                        context: self.joints_made(),
+                        diagnostic: Some(d.clone()),
+                        report: Some(self.report_json()),
+                    });
+                }
+            }
+            context = self.joints_made();
+        }
+        let mut f = f.clone();
+        f.step = local;
+        let f = &f;
         let diagnostic = failure_diagnostic(
             program,
             task,
@@ -137,10 +276,31 @@ impl Ran {
         .map(|d| (self.lowered.solved.loaded.db.clone(), Box::new(d)));
         Some(Failure::Exec {
             message,
-            context: Vec::new(),
+            context,
             diagnostic,
             report: Some(self.report_json()),
         })
+    }
+
+    /// The joints the run made (welded and of their goal's type), as context lines.
+    pub fn joints_made(&self) -> Vec<String> {
+        let made: Vec<&str> = self
+            .report
+            .goals
+            .iter()
+            .filter(|g| g.verified)
+            .map(|g| g.goal.as_str())
+            .collect();
+        vec![format!(
+            "joints made: {} of {}{}",
+            made.len(),
+            self.report.goals.len(),
+            if made.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", made.join(", "))
+            }
+        )]
     }
 
     /// The exit code of this run.
@@ -159,6 +319,9 @@ impl Ran {
         body["planner"] = json!(self.lowered.solved.source);
         body["n_steps"] = json!(self.lowered.solved.plan.steps.len());
         body["n_actions"] = json!(self.lowered.solved.plan.n_actions());
+        if let Some(log) = &self.replan {
+            body["replan"] = log.to_json();
+        }
         match self.failure() {
             Some(f) => {
                 let mut v = f.to_json("run");

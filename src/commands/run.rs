@@ -1,6 +1,6 @@
 //! `asmplan run FILE`: check → plan (or `--plan PLAN`) → validate → lower → simulate in the
 //! physics sandbox, through `app::run`; print the report (a table, or `--json`), write the
-//! `--svg` and `--trace` files, inject `--fault`s. Exit 0 when every goal joint is verified
+//! `--svg` and `--trace` files, inject `--fault`s, close the loop with `--replan[=N]`. Exit 0 when every goal joint is verified
 //! physically, 5 when execution failed, the planner's codes before that.
 //! Moved to `app::run`: the failing step's wording and `failure_diagnostic`.
 
@@ -37,13 +37,13 @@ fn run_inner(args: &RunArgs, color: bool) -> Result<u8, Failure> {
     let plan = args.plan.as_deref().map(pipeline::read).transpose()?;
     let ran = {
         let progress = crate::progress::Spinner::new();
-        app::run::run(
-            &input,
-            &args.opts.to_app_cancellable(),
-            plan.as_ref(),
-            &faults,
-            &progress,
-        )?
+        let opts = args.opts.to_app_cancellable();
+        match args.replan {
+            Some(n) => {
+                app::run::run_replanning(&input, &opts, plan.as_ref(), &faults, n, &progress)?
+            }
+            None => app::run::run(&input, &opts, plan.as_ref(), &faults, &progress)?,
+        }
     };
     super::warnings(&ran.lowered.solved.loaded, args.json, color);
     if let Some(t) = &svg {
@@ -68,6 +68,9 @@ fn run_inner(args: &RunArgs, color: bool) -> Result<u8, Failure> {
         ran.lowered.solved.source
     ));
     out::print(&ran.report.human());
+    if let Some(log) = &ran.replan {
+        out::print(&log.text());
+    }
     if let Some(f) = failure {
         out::eprint(&f.render_text(color, None));
         return Ok(f.exit_code());

@@ -75,8 +75,8 @@ pub const COMMANDS: &[(&str, &str)] = &[
     (":back", "undo the last applied step"),
     (":lower", "print the plan as a Rhai robot program"),
     (
-        ":run",
-        "simulate the plan in the physics sandbox and report",
+        ":run [--fault F]… [--replan[=N]]",
+        "simulate the plan in the physics sandbox and report (faults and replanning as `asmplan run`)",
     ),
     (
         ":rhai EXPR",
@@ -148,7 +148,7 @@ impl Session {
             "step" => self.step(rest),
             "back" | "b" => self.back(),
             "lower" => self.lower(),
-            "run" => self.run(),
+            "run" => self.run(rest),
             "rhai" => self.rhai(rest),
             other => {
                 let names = COMMANDS.iter().filter_map(|(c, _)| {

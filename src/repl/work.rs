@@ -125,7 +125,11 @@ impl Session {
         }
     }
 
-    pub(super) fn run(&mut self) -> Reply {
+    pub(super) fn run(&mut self, rest: &str) -> Reply {
+        let (faults, replan) = match run_flags(rest) {
+            Ok(x) => x,
+            Err(e) => return Reply::say(e),
+        };
         let lowered = match self.lowered() {
             Ok(p) => p,
             Err(r) => return r,
@@ -134,14 +138,37 @@ impl Session {
             .path
             .as_ref()
             .map_or("<repl>".to_string(), |p| p.display().to_string());
-        match app::run::simulate(lowered, &name, &[], &app::Quiet) {
+        let ran = match replan {
+            Some(n) => app::run::simulate_replanning(
+                lowered,
+                &name,
+                &faults,
+                n,
+                &app::PlanOptions::default(),
+                &app::Quiet,
+            ),
+            None => app::run::simulate(lowered, &name, &faults, &app::Quiet),
+        };
+        match ran {
             Ok(ran) => {
                 let verdict = if ran.report.all_verified() {
-                    "all joints verified"
+                    "all joints verified".to_string()
                 } else {
-                    "execution did not verify every joint"
+                    match ran.failure() {
+                        Some(Failure::Exec { message, .. }) if ran.replan.is_some() => message,
+                        _ => "execution did not verify every joint".to_string(),
+                    }
                 };
-                Reply::say(format!("{}\n{verdict}", ran.report.human().trim_end()))
+                let log = ran.replan.as_ref().map_or(String::new(), |l| l.text());
+                Reply::say(format!(
+                    "{}\n{}{verdict}",
+                    ran.report.human().trim_end(),
+                    if log.is_empty() {
+                        String::new()
+                    } else {
+                        format!("{}\n", log.trim_end())
+                    }
+                ))
             }
             Err(f) => self.failure_reply(&f),
         }
@@ -214,4 +241,30 @@ impl Session {
             }
         }
     }
+}
+
+/// `:run`'s flags: `--fault F` (repeatable) and `--replan[=N]`, as `asmplan run` spells them.
+fn run_flags(rest: &str) -> Result<(Vec<sim::Fault>, Option<usize>), String> {
+    let mut faults = Vec::new();
+    let mut replan = None;
+    let mut words = rest.split_whitespace();
+    while let Some(w) = words.next() {
+        if let Some(f) = w
+            .strip_prefix("--fault=")
+            .or_else(|| (w == "--fault").then(|| words.next()).flatten())
+        {
+            faults.push(sim::Fault::parse(f).map_err(|e| e.to_string())?);
+        } else if w == "--replan" {
+            replan = Some(3);
+        } else if let Some(n) = w.strip_prefix("--replan=") {
+            replan = Some(n.parse::<usize>().map_err(|_| {
+                format!("--replan={n}: the number of replans must be a whole number")
+            })?);
+        } else {
+            return Err(format!(
+                "`{w}`: usage: :run [--fault F]… [--replan[=N]], e.g. :run --fault slip:right --replan"
+            ));
+        }
+    }
+    Ok((faults, replan))
 }

@@ -62,6 +62,30 @@ impl RecordingRobot {
         }
     }
 
+    /// Take the cell as observed (after a failure, before a repaired program runs): where each
+    /// listed object lies (`None`: nowhere a command can take it from), which fasteners are
+    /// open, and the welds that exist.
+    pub fn resync(
+        &mut self,
+        location: &[(Handle, Option<Handle>)],
+        open: &[(Handle, bool)],
+        welds: &[(Handle, Handle)],
+    ) {
+        for &(h, at) in location {
+            if let Some(l) = self.location.get_mut(h.idx()) {
+                *l = at;
+            }
+        }
+        for &(f, o) in open {
+            if let Some(x) = self.open.get_mut(f.idx()) {
+                *x = o;
+            }
+        }
+        self.welds = welds.to_vec();
+        self.step = None;
+        self.track = None;
+    }
+
     pub fn trace(&self) -> &[Entry] {
         &self.trace
     }
