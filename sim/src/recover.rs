@@ -72,6 +72,7 @@ impl Cell {
                 }
             };
             let call = format!("recovery({name}): {what}");
+            self.event(call.clone());
             let rec = self.start_record(&call);
             match self.run_micros(micros) {
                 Ok(()) => {
@@ -121,6 +122,11 @@ impl Cell {
             joint: Some(j),
             rel,
         });
+    }
+
+    /// A note on the run's clock (the trace's `note` events), e.g. where a repaired plan starts.
+    pub fn note(&mut self, what: &str) {
+        self.event(what.to_string());
     }
 
     fn clamp_size(&self) -> f64 {

@@ -47,6 +47,7 @@ impl Cell {
         };
         let msg = failure.to_string();
         self.failure = Some(failure);
+        self.event(format!("failure: {msg}"));
         self.snapshot();
         Err(RobotError::new(msg))
     }

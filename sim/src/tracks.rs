@@ -390,6 +390,7 @@ impl Cell {
                 };
                 let msg = failure.to_string();
                 self.failure = Some(failure);
+                self.event(format!("failure: {msg}"));
                 self.snapshot();
                 Err(msg)
             }

@@ -134,6 +134,12 @@ pub fn simulate_replanning(
                     .step
                     .map_or(base + lowered.solved.plan.steps.len(), |s| s + 1);
                 lowered = l;
+                cell.note(&format!(
+                    "replan {}: a repaired plan of {} step(s) runs from step {}",
+                    attempts.len(),
+                    lowered.solved.plan.steps.len(),
+                    base + 1
+                ));
             }
             Err(stop) => {
                 // The run ends failed, at the failure that could not be repaired.

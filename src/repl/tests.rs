@@ -172,3 +172,26 @@ fn brace_counting_for_multiline_input() {
     assert_eq!(super::terminal::open_braces("domain d { // }\n"), 1);
     assert_eq!(super::terminal::open_braces("domain d { }"), 0);
 }
+
+#[test]
+fn run_takes_faults_and_replans() {
+    let mut s = session_with_frame();
+    let r = s.eval_line(":plan");
+    assert!(r.text.contains("8 steps"), "{}", r.text);
+    let r = s.eval_line(":run --fault slip:right --replan");
+    assert!(
+        r.text.contains("repaired plan 1") && r.text.contains("all joints verified"),
+        "{}",
+        r.text
+    );
+    let r = s.eval_line(":run --fault missing:left --replan=1");
+    assert!(
+        r.text.contains("no plan from the observed state") && r.text.contains("left"),
+        "{}",
+        r.text
+    );
+    let r = s.eval_line(":run --replan=x");
+    assert!(r.text.contains("whole number"), "{}", r.text);
+    let r = s.eval_line(":run --fast");
+    assert!(r.text.contains("usage: :run"), "{}", r.text);
+}

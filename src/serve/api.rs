@@ -139,7 +139,12 @@ struct Ask {
     text: String,
     optimal: bool,
     faults: Vec<String>,
+    /// `run` only: replan at most this many times (`asmplan run --replan=N`).
+    replan: Option<u64>,
 }
+
+/// What `"replan"` may be.
+const REPLAN_SHAPE: &str = "\"replan\" is true or a number of replans from 0 to 20";
 
 fn parse_ask(body: &[u8]) -> Result<Ask, String> {
     let v: Value =
@@ -172,11 +177,19 @@ fn parse_ask(body: &[u8]) -> Result<Ask, String> {
             faults.push(f.to_string());
         }
     }
+    // `"replan": N` (at most 20) or `true` (3), as `run --replan[=N]`.
+    let replan = match &v["replan"] {
+        Value::Null | Value::Bool(false) => None,
+        Value::Bool(true) => Some(3),
+        Value::Number(n) => Some(n.as_u64().filter(|n| *n <= 20).ok_or(REPLAN_SHAPE)?),
+        Value::String(_) | Value::Array(_) | Value::Object(_) => return Err(REPLAN_SHAPE.into()),
+    };
     Ok(Ask {
         path: path.to_string(),
         text: text.to_string(),
         optimal: v["optimal"].as_bool().unwrap_or(false),
         faults,
+        replan,
     })
 }
 
@@ -235,6 +248,9 @@ fn answer(req: &Request, conn: &TcpStream, shared: &Shared, kind: Kind) -> Optio
             ];
             for f in &ask.faults {
                 a.push(format!("--fault={f}"));
+            }
+            if let Some(n) = ask.replan {
+                a.push(format!("--replan={n}"));
             }
             opt(&mut a);
             a.push("--timeout".into());
@@ -346,4 +362,28 @@ pub fn source_map_json(script: &str) -> Value {
         .map(|f| json!({"name": f.name, "line": f.line, "origin": f.origin}))
         .collect();
     json!({"lines": lines, "actions": actions})
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_ask;
+
+    #[test]
+    fn the_run_ask_takes_replan_as_true_or_a_count() {
+        let ask = |extra: &str| {
+            parse_ask(format!(r#"{{"path": "a.asm", "text": "x"{extra}}}"#).as_bytes())
+                .map(|a| a.replan)
+        };
+        assert_eq!(ask(""), Ok(None));
+        assert_eq!(ask(r#", "replan": false"#), Ok(None));
+        assert_eq!(ask(r#", "replan": true"#), Ok(Some(3)));
+        assert_eq!(ask(r#", "replan": 2"#), Ok(Some(2)));
+        for bad in [
+            r#", "replan": 21"#,
+            r#", "replan": -1"#,
+            r#", "replan": "x""#,
+        ] {
+            assert!(ask(bad).is_err_and(|e| e.contains("replan")), "{bad}");
+        }
+    }
 }

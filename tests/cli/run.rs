@@ -164,6 +164,8 @@ fn strings(v: &serde_json::Value) -> Vec<String> {
 /// there, the planner plans again from that state and the frame is finished and verified.
 #[test]
 fn replan_after_a_slip_finishes_the_frame() {
+    let dir = scratch("replan-slip");
+    let trace = dir.join("trace.json");
     let (c, v, e) = replan_json(&[
         "run",
         "examples/frame.asm",
@@ -171,8 +173,25 @@ fn replan_after_a_slip_finishes_the_frame() {
         "slip:right",
         "--replan",
         "--json",
+        "--trace",
+        trace.to_str().expect("utf-8"),
     ]);
     assert_eq!(c, 0, "{e}\n{v}");
+    // The motion trace covers the whole run: the failure, the recovery, the repaired plan.
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&trace).expect("trace")).expect("json");
+    let events = t["events"].as_array().expect("events");
+    let at = |p: &str| {
+        events
+            .iter()
+            .find(|e| e["what"].as_str().is_some_and(|w| w.starts_with(p)))
+            .and_then(|e| e["t"].as_f64())
+            .unwrap_or_else(|| panic!("an event `{p}…` in the trace"))
+    };
+    let (fail, rec, again) = (at("failure: step 2"), at("recovery(arm)"), at("replan 1:"));
+    assert!(fail <= rec && rec <= again, "{fail} {rec} {again}");
+    let frames = t["frames"].as_array().expect("frames");
+    assert!(frames.iter().any(|f| f["step"] == 9), "frames of step 9");
     assert_eq!(v["verdict"], "all_verified");
     let a = attempts(&v);
     assert_eq!(a.len(), 2, "one replan: {v}");
