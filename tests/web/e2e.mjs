@@ -2,7 +2,8 @@
 // playwright-core against `asmplan serve` over a copy of examples/. It opens frame.asm, types
 // a typo and sees its diagnostic at its line with its code, fixes it, plans (8 steps in the
 // Gantt), runs and replays to the end (four welds), injects `slip` and sees the failure at its
-// step. Screenshots of each state go to $OUT (default tests/web/out); assertions are on the
+// step; plans a cell with no plan and sees the reason on its goals in the editor; replays the
+// two-arm example. Screenshots of each state go to $OUT (default tests/web/out); assertions are on the
 // DOM, and the replay's 3D canvas is checked for being drawn (not blank).
 // Usage: node tests/web/e2e.mjs [path/to/asmplan]   (figures are printed as `figure: …`).
 import { createRequire } from 'node:module';
@@ -45,6 +46,29 @@ const browser = await chromium.launch({
     '--disable-background-networking', '--disable-component-update', '--disable-sync',
     '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 }).catch((e) => { server.kill(); throw e; });
+// The canvas as the screen shows it (a WebGL canvas cannot be read back reliably), its pixels
+// counted in the page: the share unlike the background and the number of colours.
+async function canvasDrawn(page, name) {
+  const png = await page.locator('#cell-canvas').screenshot({ path: join(out, `${name}.png`) });
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const t = document.createElement('canvas');
+    t.width = img.width; t.height = img.height;
+    const g = t.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, t.width, t.height).data;
+    const bg = [0xee, 0xf1, 0xf5];
+    let differ = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 16) {
+      if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 30) differ++;
+      colours.add((d[i] >> 4) * 256 + (d[i + 1] >> 4) * 16 + (d[i + 2] >> 4));
+    }
+    return { share: differ / (d.length / 16), colours: colours.size };
+  }, png.toString('base64'));
+}
 const shot = (page, name) => page.screenshot({ path: join(out, `${name}.png`) });
 
 try {
@@ -52,7 +76,9 @@ try {
   const errors = [];
   globalThis.pageErrors = errors;
   page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  // A cell with no plan cannot be lowered: the server answers `lower` with 422 (the CLI's exit
+  // 3), which the browser logs as a failed resource; that one is expected.
+  page.on('console', (m) => { if (m.type() === 'error' && !m.text().includes('status of 422')) errors.push(m.text()); });
   page.setDefaultTimeout(Number(process.env.E2E_TIMEOUT_MS ?? 240_000));
 
   await page.goto(url);
@@ -116,27 +142,7 @@ try {
   console.log(`figure: replay frame rate ${fps.toFixed(1)} frames/s (frame.asm at 16x, headless Chromium, software WebGL)`);
   check(rep.welds === 4, `four welds shown at the end (${rep.welds})`);
   check(await page.getAttribute('#verdict', 'data-verdict') === 'all_verified', 'the run verified every goal');
-  // The canvas as the screen shows it (a WebGL canvas cannot be read back reliably), its
-  // pixels counted in the page: the share unlike the background and the number of colours.
-  const png = await page.locator('#cell-canvas').screenshot({ path: join(out, 'cell-canvas.png') });
-  const drawn = await page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const t = document.createElement('canvas');
-    t.width = img.width; t.height = img.height;
-    const g = t.getContext('2d');
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, t.width, t.height).data;
-    const bg = [0xee, 0xf1, 0xf5];
-    let differ = 0;
-    const colours = new Set();
-    for (let i = 0; i < d.length; i += 16) {
-      if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 30) differ++;
-      colours.add((d[i] >> 4) * 256 + (d[i + 1] >> 4) * 16 + (d[i + 2] >> 4));
-    }
-    return { share: differ / (d.length / 16), colours: colours.size };
-  }, png.toString('base64'));
+  const drawn = await canvasDrawn(page, 'cell-canvas');
   check(drawn.share > 0.05 && drawn.colours > 20, `the 3D canvas is drawn (${(drawn.share * 100).toFixed(1)}% non-background, ${drawn.colours} colours)`);
   await shot(page, 'cell-replay');
 
@@ -154,6 +160,40 @@ try {
   check(failStep === pickStep, `the failure is at the step that picks bottom (${failStep} vs ${pickStep}): ${failText}`);
   check(await page.getAttribute('#verdict', 'data-verdict') === 'execution_failed', 'the verdict is execution failed');
   await shot(page, 'cell-failure');
+
+  // No plan: the explanation is drawn on the goals it names, in the editor and the plan pane.
+  await page.click('button[data-path="examples/no_plan_conflict.asm"]');
+  await page.waitForFunction(() => document.querySelector('#file-name')?.textContent.includes('no_plan_conflict.asm'));
+  await page.waitForSelector('#diag-summary[data-errors="0"]');
+  await page.click('#plan');
+  await page.waitForSelector('#no-plan .goal-why');
+  const why = await page.textContent('#no-plan');
+  check(why.includes('E0603') && why.includes('corner90(tube1, tube2)'), `the no-plan reason names the goals (${why.slice(0, 100)}…)`);
+  await page.waitForSelector('.cm-lintRange-error');
+  const goalsLine = await page.evaluate(() => window.__workbench.editor.findLine(/corner90\(tube1, tube2\)/));
+  const marked = await page.evaluate(() => [...document.querySelectorAll('.cm-lintRange-error')].map((e) => e.closest('.cm-line')?.textContent ?? ''));
+  check(marked.some((t) => t.includes('corner90(tube1, tube2)')), `the goals on line ${goalsLine} are marked in the editor`);
+  await page.hover('.cm-lintRange-error');
+  await page.waitForSelector('.cm-tooltip-lint', { timeout: 10_000 }).catch(() => null);
+  const whyTip = await page.locator('.cm-tooltip-lint').first().textContent().catch(() => '');
+  check(whyTip.includes('E0603'), `the goal's hover gives the planner's code (${whyTip.slice(0, 80)}…)`);
+  await shot(page, 'plan-no-plan');
+
+  // Two arms: plan, run and replay; the frame rate of the two-arm replay is a figure.
+  await page.click('button[data-path="examples/two_arms.asm"]');
+  await page.waitForFunction(() => document.querySelector('#file-name')?.textContent.includes('two_arms.asm'));
+  await page.waitForSelector('#diag-summary[data-errors="0"]');
+  await page.click('.tabs button[data-tab="cell"]');
+  await page.selectOption('#fault-kind', '');
+  await page.selectOption('#speed', '16');
+  await page.click('#run');
+  await page.waitForFunction(() => window.__replay && window.__replay.end > 0 && !window.__replay.playing && !window.__replay.failed && window.__replay.t >= window.__replay.end - 1e-6, null, { timeout: 600_000 });
+  const rep2 = await page.evaluate(() => ({ ...window.__replay }));
+  console.log(`figure: replay frame rate ${(rep2.frames / Math.max(rep2.seconds, 1e-6)).toFixed(1)} frames/s (two_arms.asm at 16x, headless Chromium, software WebGL)`);
+  check(await page.getAttribute('#verdict', 'data-verdict') === 'all_verified', 'the two-arm run verified every goal');
+  const drawn2 = await canvasDrawn(page, 'cell-canvas-two-arms');
+  check(drawn2.share > 0.05 && drawn2.colours > 20, `the two-arm 3D canvas is drawn (${(drawn2.share * 100).toFixed(1)}% non-background, ${drawn2.colours} colours)`);
+  await shot(page, 'cell-two-arms');
 
   if (big) {
     await page.click('button[data-path="big.asm"]');

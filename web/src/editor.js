@@ -4,7 +4,7 @@
 import { basicSetup } from 'codemirror';
 import { EditorView, keymap } from '@codemirror/view';
 import { EditorState, Compartment } from '@codemirror/state';
-import { linter, lintGutter, forceLinting } from '@codemirror/lint';
+import { linter, lintGutter, forceLinting, setDiagnostics } from '@codemirror/lint';
 import { indentWithTab } from '@codemirror/commands';
 import { asmLanguage } from './asm-lang.js';
 import { api } from './api.js';
@@ -19,12 +19,29 @@ export function offsetOf(doc, line, column) {
   return Math.min(l.from + Math.max(0, column - 1), l.to);
 }
 
+// A diagnostic of the CLI's JSON as CodeMirror's lint wants it.
+function toLint(doc, d) {
+  const from = offsetOf(doc, d.line, d.column);
+  let to = offsetOf(doc, d.end_line, d.end_column);
+  if (to <= from) to = Math.min(from + 1, doc.length);
+  return {
+    from, to,
+    severity: d.severity === 'error' ? 'error' : (d.severity === 'warning' ? 'warning' : 'info'),
+    source: d.code,
+    message: d.hint ? `${d.message}\nhint: ${d.hint}` : d.message,
+  };
+}
+
 export class Editor {
   constructor(parent, { getPath, onDiagnostics, onChange }) {
     this.getPath = getPath;
     this.onDiagnostics = onDiagnostics;
     this.readOnly = false;
     this.seq = 0;
+    // The last plan's "no plan" reasons, shown on the goals they name while the text is the
+    // one that was planned (any edit makes them stale, so they go).
+    this.planMarks = null;
+    this.lastCheck = [];
     const source = async (view) => {
       if (this.readOnly) return [];
       const path = this.getPath();
@@ -38,17 +55,8 @@ export class Editor {
       const doc = view.state.doc;
       const here = list.filter((d) => d.file === path);
       this.onDiagnostics(list, performance.now() - started, res);
-      return here.map((d) => {
-        const from = offsetOf(doc, d.line, d.column);
-        let to = offsetOf(doc, d.end_line, d.end_column);
-        if (to <= from) to = Math.min(from + 1, doc.length);
-        return {
-          from, to,
-          severity: d.severity === 'error' ? 'error' : (d.severity === 'warning' ? 'warning' : 'info'),
-          source: d.code,
-          message: d.hint ? `${d.message}\nhint: ${d.hint}` : d.message,
-        };
-      });
+      this.lastCheck = here.map((d) => toLint(doc, d));
+      return this.lastCheck.concat(this.planned(path, text, doc));
     };
     this.view = new EditorView({
       parent,
@@ -69,6 +77,8 @@ export class Editor {
 
   setDoc(text, readOnly) {
     this.readOnly = readOnly;
+    this.lastCheck = [];
+    this.planMarks = null;
     this.view.dispatch({
       changes: { from: 0, to: this.view.state.doc.length, insert: text },
       effects: editable.reconfigure(readOnly ? [EditorState.readOnly.of(true), EditorView.editable.of(false)] : []),
@@ -79,6 +89,21 @@ export class Editor {
   }
 
   text() { return this.view.state.doc.toString(); }
+
+  // Draw a plan's explanation (diagnostics on goal spans) in the editor until the next edit.
+  markPlan(list) {
+    const path = this.getPath(), text = this.text();
+    this.planMarks = list?.length ? { path, text, list } : null;
+    const doc = this.view.state.doc;
+    this.view.dispatch(setDiagnostics(this.view.state, this.lastCheck.concat(this.planned(path, text, doc))));
+  }
+
+  // The plan marks that still belong to this text.
+  planned(path, text, doc) {
+    const m = this.planMarks;
+    if (!m || m.path !== path || m.text !== text) return [];
+    return m.list.filter((d) => d.file === path).map((d) => toLint(doc, d));
+  }
 
   // Select a span (1-based lines and columns) and scroll to it.
   jump(line, column = 1, endLine = line, endColumn = null) {

@@ -171,6 +171,7 @@ async function plan() {
     state.plan = p.ok ? p.json : { outcome: 'error', error: p.json.error };
     state.lowered = l.ok ? l.json : null;
     showPlan();
+    editor.markPlan(state.plan.outcome === 'unsolvable' ? (state.plan.diagnostics?.length ? state.plan.diagnostics : state.plan.error?.diagnostics) : []);
     status(p.ok ? (state.plan.outcome === 'solved' ? `planned: ${state.plan.n_steps} steps` : `no plan (${state.plan.outcome})`) : 'plan failed', p.ok && state.plan.outcome === 'solved' ? 'ok' : 'bad');
     selectTab('plan');
   } catch (e) {
