@@ -31,7 +31,10 @@ pub const CODES: &[(&str, &str)] = &[
         "E0402",
         "a `(` that is never closed (reading resumes at the next section)",
     ),
-    ("E0403", "a `)` with nothing to close (a run of them is one error covering the run)"),
+    (
+        "E0403",
+        "a `)` with nothing to close (a run of them is one error covering the run)",
+    ),
     (
         "E0404",
         "a form that is not where PDDL expects it (expected …, found …)",

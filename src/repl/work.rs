@@ -158,15 +158,8 @@ impl Session {
         };
         let scene = stdlib::lower::scene_of(program);
         // Every object is bound to a variable of its (Rhai-safe) name, as in lowered scripts.
-        let names: Vec<&str> = scene.objects.iter().map(|o| o.name.as_str()).collect();
-        let idents = stdlib::names::unique_identifiers(names.iter().copied(), &[]);
-        let mut script = String::new();
-        for (ident, name) in idents.iter().zip(&names) {
-            script.push_str(&format!("let {ident} = object({name:?});\n"));
-        }
-        let prefix_lines = script.lines().count();
-        script.push_str(expr);
-        script.push('\n');
+        let snippet = stdlib::snippet::snippet(&scene, expr);
+        let script = snippet.script.as_str();
         if self.live_robot.is_none() {
             // The physics cell when the problem has geometry, else the symbolic recording robot.
             self.live_robot = Some(match sim::Cell::new(&scene, sim::SimConfig::default()) {
@@ -180,14 +173,14 @@ impl Session {
         let limits = stdlib::Limits::default();
         let (result, calls) = match live {
             LiveRobot::Physics(cell) => {
-                let r = stdlib::runtime::run(&script, cell.as_mut(), &scene, &limits);
+                let r = stdlib::runtime::run(script, cell.as_mut(), &scene, &limits);
                 let n = r.as_ref().map_or(0, |s| s.robot_calls);
                 let text = format!("ok: {n} command(s) carried out in the physics sandbox");
                 (r, vec![text])
             }
             LiveRobot::Symbolic(robot) => {
                 let before = robot.render().lines().count();
-                let r = stdlib::runtime::run(&script, robot.as_mut(), &scene, &limits);
+                let r = stdlib::runtime::run(script, robot.as_mut(), &scene, &limits);
                 let calls: Vec<String> = robot
                     .render()
                     .lines()
@@ -200,7 +193,7 @@ impl Session {
         match result {
             Ok(_) => Reply::say(calls.join("\n")),
             Err(mut e) => {
-                e.line = e.line.map(|l| l.saturating_sub(prefix_lines));
+                e.line = e.line.and_then(|l| snippet.user_line(l));
                 // A failed physical cell refuses further commands: start a fresh one.
                 let reset = if matches!(self.live_robot, Some(LiveRobot::Physics(_)))
                     && e.kind == stdlib::ErrorKind::Robot

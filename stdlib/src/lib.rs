@@ -18,6 +18,7 @@ pub mod run_error;
 pub mod runtime;
 pub mod scene;
 mod session;
+pub mod snippet;
 pub mod source_map;
 
 pub use call::RobotCall;
