@@ -22,6 +22,21 @@ pub enum ParamType {
     Any,
 }
 
+impl ParamType {
+    /// The type in words, as messages say what was expected ("a number").
+    pub fn noun(self) -> &'static str {
+        match self {
+            ParamType::Object => "an object handle",
+            ParamType::Number => "a number",
+            ParamType::Int => "a whole number",
+            ParamType::Text => "a string",
+            ParamType::Map => "a map",
+            ParamType::Names => "an array of names",
+            ParamType::Any => "a value",
+        }
+    }
+}
+
 /// What a catalogue function returns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Returns {

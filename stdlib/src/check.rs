@@ -249,15 +249,16 @@ fn accepts(ty: ParamType, what: &str) -> bool {
     }
 }
 
+/// What a `do` block's author should pass: an object is named the two ways one is written.
 fn type_word(ty: ParamType) -> &'static str {
     match ty {
         ParamType::Object => "an object (a parameter or `object(\"name\")`)",
-        ParamType::Number => "a number",
-        ParamType::Int => "a whole number",
-        ParamType::Text => "a string",
-        ParamType::Map => "a map",
-        ParamType::Names => "an array of names",
-        ParamType::Any => "a value",
+        ParamType::Number
+        | ParamType::Int
+        | ParamType::Text
+        | ParamType::Map
+        | ParamType::Names
+        | ParamType::Any => ty.noun(),
     }
 }
 

@@ -147,7 +147,7 @@ fn convert(
                 "{}: argument `{}` must be {}, got {}",
                 spec.name,
                 p.name,
-                expected(p.ty),
+                p.ty.noun(),
                 describe(d)
             );
             Box::new(EvalAltResult::ErrorRuntime(msg.into(), pos))
@@ -175,18 +175,6 @@ fn convert(
         out.push(arg);
     }
     Ok(out)
-}
-
-fn expected(ty: ParamType) -> &'static str {
-    match ty {
-        ParamType::Object => "an object handle",
-        ParamType::Number => "a number",
-        ParamType::Int => "a whole number",
-        ParamType::Text => "a string",
-        ParamType::Map => "a map",
-        ParamType::Names => "an array of names",
-        ParamType::Any => "a value",
-    }
 }
 
 /// What kind of value `d` is, for messages.
