@@ -33,6 +33,29 @@ pub fn solve(
     }
 }
 
+/// `solve` for a command that simulates: a cell whose numbers the physics sandbox cannot take
+/// (E0507, e.g. a 100 m reach that planning benchmarks use) is refused before any planning.
+pub fn solve_for_sim(
+    input: &Input,
+    opts: &PlanOptions,
+    plan_file: Option<&Source>,
+    progress: &dyn Progress,
+) -> Result<Solved, Failure> {
+    let popts = opts.to_planner()?;
+    let loaded = load(input)?;
+    let errors = stdlib::prelude::check_attr_ranges(&loaded.program);
+    if !errors.is_empty() {
+        return Err(Failure::Input {
+            db: loaded.db,
+            diagnostics: errors,
+        });
+    }
+    match plan_file {
+        Some(p) => solved_from_plan(loaded, p, progress),
+        None => plan_loaded(loaded, opts, &popts, progress)?.into_solved(),
+    }
+}
+
 /// Lower a solved problem; `source_name` is the `.asm` name for the script's header.
 pub fn lower_solved(solved: Solved, progress: &dyn Progress) -> Result<Lowered, Failure> {
     progress.phase(Phase::Lowering);

@@ -5,7 +5,7 @@
 use super::failure::Failure;
 use super::input::{Input, Source};
 use super::json;
-use super::lower::{Lowered, lower_solved, solve};
+use super::lower::{Lowered, lower_solved, solve_for_sim};
 use super::options::PlanOptions;
 use super::progress::{Phase, Progress};
 use serde_json::{Value, json};
@@ -27,7 +27,7 @@ pub fn run(
     faults: &[sim::Fault],
     progress: &dyn Progress,
 ) -> Result<Ran, Failure> {
-    let lowered = lower_solved(solve(input, opts, plan_file, progress)?, progress)?;
+    let lowered = lower_solved(solve_for_sim(input, opts, plan_file, progress)?, progress)?;
     simulate(lowered, input.name(), faults, progress)
 }
 

@@ -28,7 +28,7 @@ pub fn check_do_blocks(program: &Program) -> Vec<Diagnostic> {
             out.extend(check_block(program, action, body));
         }
     }
-    out.extend(crate::prelude::check_attr_ranges(program));
+    out.extend(crate::prelude::attr_range_warnings(program));
     out
 }
 

@@ -74,8 +74,10 @@ pub const WELDING_ATTRS: &[AttrRule] = &[
     },
 ];
 
-/// E0507: a welding attribute outside its documented range (docs/diagnostics.md).
+/// E0507: a welding attribute outside its documented range, for a command that simulates.
 pub const E_RANGE: &str = "E0507";
+/// W0507: the same at check and plan time, where the numbers only matter to the sandbox.
+pub const W_RANGE: &str = "W0507";
 
 /// The range every number of a welding attribute must lie in: (kind, attribute, min, max, unit).
 /// Wide enough for any real cell, narrow enough that no value can upset the physics engine.
@@ -100,33 +102,96 @@ pub fn attr_range(kind: Kind, name: &str) -> Option<(f64, f64, &'static str)> {
         .map(|&(_, _, lo, hi, unit)| (lo, hi, unit))
 }
 
-/// Every welding attribute outside its range, as a diagnostic at the value.
-pub fn check_attr_ranges(program: &Program) -> Vec<Diagnostic> {
+/// One welding attribute value outside its documented range.
+struct OutOfRange<'p> {
+    object: &'p str,
+    name: &'p str,
+    bad: f64,
+    range: (f64, f64, &'static str),
+    span: lang::Span,
+}
+
+fn out_of_range(program: &Program) -> Vec<OutOfRange<'_>> {
     let mut out = Vec::new();
     for o in &program.problem.objects {
         let kind = kind_of(&program.domain, o.ty);
         for (name, (value, span)) in &o.attrs {
-            let Some((lo, hi, unit)) = attr_range(kind, name) else {
+            let Some(range) = attr_range(kind, name) else {
                 continue;
             };
             let xs = match value {
                 Value::Number(x) => std::slice::from_ref(x),
                 Value::List(xs) => xs.as_slice(),
             };
-            if let Some(bad) = xs.iter().find(|x| !(lo..=hi).contains(*x)) {
-                out.push(
-                    Diagnostic::error(
-                        E_RANGE,
-                        format!("`{}.{name}` is {bad}, outside {lo}..{hi} {unit}", o.name),
-                        *span,
-                    )
-                    .with_label(format!("expected {lo}..{hi} {unit}"))
-                    .with_hint(format!(
-                        "the welding cell takes `{name}` in {lo}..{hi} {unit} (docs/sim.md)"
-                    )),
-                );
+            if let Some(&bad) = xs.iter().find(|x| !(range.0..=range.1).contains(*x)) {
+                out.push(OutOfRange {
+                    object: &o.name,
+                    name,
+                    bad,
+                    range,
+                    span: *span,
+                });
             }
         }
+    }
+    out
+}
+
+/// Every welding attribute outside its range, as an error at the value: what a command that
+/// simulates (`run`) refuses before planning, since the physics engine cannot take it.
+pub fn check_attr_ranges(program: &Program) -> Vec<Diagnostic> {
+    out_of_range(program)
+        .into_iter()
+        .map(|r| {
+            let (lo, hi, unit) = r.range;
+            Diagnostic::error(
+                E_RANGE,
+                format!(
+                    "`{}.{}` is {}, outside {lo}..{hi} {unit}",
+                    r.object, r.name, r.bad
+                ),
+                r.span,
+            )
+            .with_label(format!("expected {lo}..{hi} {unit}"))
+            .with_hint(format!(
+                "the welding cell takes `{}` in {lo}..{hi} {unit} (docs/sim.md)",
+                r.name
+            ))
+        })
+        .collect()
+}
+
+/// The same values as warnings for `check` and `plan`, one per attribute name at its first
+/// offender with a count of the rest: a planning benchmark may use a 100 m reach (the planner
+/// never reads the numbers), and a cell of 10,000 such objects should not print 10,000 lines.
+pub fn attr_range_warnings(program: &Program) -> Vec<Diagnostic> {
+    let all = out_of_range(program);
+    let mut out = Vec::new();
+    let mut seen: Vec<&str> = Vec::new();
+    for r in &all {
+        if seen.contains(&r.name) {
+            continue;
+        }
+        seen.push(r.name);
+        let (lo, hi, unit) = r.range;
+        let more = all.iter().filter(|o| o.name == r.name).count() - 1;
+        let rest = match more {
+            0 => String::new(),
+            1 => format!(" (and 1 more `{}` value)", r.name),
+            n => format!(" (and {n} more `{}` values)", r.name),
+        };
+        out.push(
+            Diagnostic::warning(
+                W_RANGE,
+                format!(
+                    "`{}.{}` is {}, outside {lo}..{hi} {unit}, the range the physics sandbox takes{rest}",
+                    r.object, r.name, r.bad
+                ),
+                r.span,
+            )
+            .with_label(format!("`asmplan run` needs {lo}..{hi} {unit}"))
+            .with_hint("planning is unaffected; `asmplan run` refuses this cell (docs/sim.md)"),
+        );
     }
     out
 }

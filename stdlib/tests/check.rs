@@ -150,3 +150,44 @@ fn literal_object_and_attribute_names_are_checked_against_the_problem() {
     assert_eq!(d.len(), 1, "{d:?}");
     assert_eq!(d[0].code, "W0502");
 }
+
+/// A welding cell with `n` robots whose reach is `reach` (mm).
+fn cell_with_reach(n: usize, reach: &str) -> lang::model::Program {
+    let robots: String = (0..n)
+        .map(|i| {
+            format!(
+                "r{i}: robot {{ base: [{}, 0], reach: {reach} }};\n",
+                i * 700
+            )
+        })
+        .collect();
+    let src = format!(
+        "use std::welding;\nproblem p: welding {{ objects {{ {robots} t: tube {{ length: 300, diameter: 25 }}; }} goal {{ }} }}\n"
+    );
+    let (_, program, diags) = compile_any(&src);
+    assert!(!lang::has_errors(&diags), "{diags:?}");
+    program.expect("compiles")
+}
+
+#[test]
+fn numbers_outside_the_sandbox_range_warn_once_per_attribute_at_check_time() {
+    // A planning benchmark's 100 m reach: check and plan warn (once, with a count), the
+    // sandbox's gate (`check_attr_ranges`, used by `run`) refuses every value.
+    let program = cell_with_reach(3, "100000");
+    let d = stdlib::check_do_blocks(&program);
+    assert_eq!(d.len(), 1, "{d:?}");
+    assert_eq!(d[0].code, "W0507");
+    assert!(!d[0].is_error());
+    assert!(
+        d[0].message.contains("`r0.reach` is 100000") && d[0].message.contains("2 more"),
+        "{}",
+        d[0].message
+    );
+    let errors = stdlib::prelude::check_attr_ranges(&program);
+    assert_eq!(errors.len(), 3);
+    assert!(errors.iter().all(|e| e.code == "E0507" && e.is_error()));
+    // In range: nothing from either.
+    let program = cell_with_reach(2, "900");
+    assert!(stdlib::check_do_blocks(&program).is_empty());
+    assert!(stdlib::prelude::check_attr_ranges(&program).is_empty());
+}

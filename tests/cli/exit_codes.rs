@@ -127,3 +127,32 @@ fn completions_and_the_man_page() {
         "subcommand pages follow"
     );
 }
+
+/// A number the sandbox cannot take: `check` and `plan` warn (W0507, exit 0), `run` refuses
+/// before planning (E0507 at the value, exit 1), and nothing panics or hangs.
+#[test]
+fn out_of_range_numbers_warn_for_planning_and_stop_a_run() {
+    let dir = temp_dir("ranges");
+    let path = dir.join("far.asm");
+    let text = std::fs::read_to_string("examples/corner.asm")
+        .expect("corner")
+        .replace("reach: 900", "reach: 1e20");
+    std::fs::write(&path, text).expect("write");
+    let p = path.to_str().expect("utf-8");
+    let o = asmplan(&["check", p]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(stderr(&o).contains("W0507"), "{}", stderr(&o));
+    let o = asmplan(&["plan", p]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let o = asmplan(&["run", "--json", p]);
+    assert_eq!(code(&o), 1, "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
+    let d = &json["error"]["diagnostics"][0];
+    assert_eq!(d["code"], "E0507", "{json}");
+    assert_eq!(d["line"], 6, "at the value: {d}");
+    assert!(
+        json["error"]["diagnostics"].as_array().expect("list").len() == 1,
+        "{json}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
