@@ -166,7 +166,7 @@ fn mutate_once(text: &mut Vec<u8>, rng: &mut Rng) {
         }
         // A flood of one bracket (the reported quadratic outputs).
         6 => {
-            let bracket = *rng.pick(&[b'(', b')', b'[', b']', b'{', b'}']);
+            let bracket = *rng.pick(b"()[]{}");
             let flood = vec![bracket; 1 + rng.below(3000)];
             text.splice(at..at, flood);
         }
@@ -499,15 +499,15 @@ fn mutants_and_expensive_inputs_end_promptly_with_documented_codes_and_bounded_o
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(case) = cases.get(i) else { break };
-                    if let Err(why) = run_case(&dir, case) {
-                        if let Ok(mut f) = failures.lock() {
-                            f.push(format!(
-                                "{} ({:?}, kept in {}): {why}",
-                                case.name,
-                                case.run,
-                                dir.join(&case.name).display()
-                            ));
-                        }
+                    if let Err(why) = run_case(&dir, case)
+                        && let Ok(mut f) = failures.lock()
+                    {
+                        f.push(format!(
+                            "{} ({:?}, kept in {}): {why}",
+                            case.name,
+                            case.run,
+                            dir.join(&case.name).display()
+                        ));
                     }
                 }
             });
