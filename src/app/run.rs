@@ -72,7 +72,7 @@ pub fn run_replanning(
     max_replans: usize,
     progress: &dyn Progress,
 ) -> Result<Ran, Failure> {
-    let lowered = lower_solved(solve(input, opts, plan_file, progress)?, progress)?;
+    let lowered = lower_solved(solve_for_sim(input, opts, plan_file, progress)?, progress)?;
     simulate_replanning(lowered, input.name(), faults, max_replans, opts, progress)
 }
 
