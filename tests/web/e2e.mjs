@@ -161,6 +161,16 @@ try {
   check(await page.getAttribute('#verdict', 'data-verdict') === 'execution_failed', 'the verdict is execution failed');
   await shot(page, 'cell-failure');
 
+  // The same slip with replanning: the page asks for `run --replan`, the cell is observed,
+  // planned again and finished; the failure stays in the events, the verdict is verified.
+  await page.check('#replan');
+  await page.click('#run');
+  await page.waitForFunction(() => document.querySelector('#verdict')?.textContent.includes('replanned'), null, { timeout: 600_000 });
+  check(await page.getAttribute('#verdict', 'data-verdict') === 'all_verified', `with replanning the slip is recovered (${await page.textContent('#verdict')})`);
+  check(await page.locator('#events li[data-replan="failure"]').count() === 1, 'the failure that was recovered is listed');
+  await shot(page, 'cell-replan');
+  await page.uncheck('#replan');
+
   // No plan: the explanation is drawn on the goals it names, in the editor and the plan pane.
   await page.click('button[data-path="examples/no_plan_conflict.asm"]');
   await page.waitForFunction(() => document.querySelector('#file-name')?.textContent.includes('no_plan_conflict.asm'));

@@ -32,5 +32,5 @@ export const api = {
   check: (path, text, signal) => call('POST', '/api/check', { path, text }, signal),
   plan: (path, text, optimal, signal) => call('POST', '/api/plan', { path, text, optimal }, signal),
   lower: (path, text, optimal, signal) => call('POST', '/api/lower', { path, text, optimal }, signal),
-  run: (path, text, optimal, faults, signal) => call('POST', '/api/run', { path, text, optimal, faults }, signal),
+  run: (path, text, optimal, faults, replan, signal) => call('POST', '/api/run', { path, text, optimal, faults, ...(replan ? { replan: true } : {}) }, signal),
 };

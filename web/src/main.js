@@ -208,7 +208,7 @@ async function run() {
   const kind = $('fault-kind').value, target = $('fault-target').value;
   if (kind && target) faults.push(`${kind}:${target}`);
   try {
-    const r = await api.run(state.path, currentText(), $('optimal').checked, faults, ctl.signal);
+    const r = await api.run(state.path, currentText(), $('optimal').checked, faults, $('replan').checked, ctl.signal);
     if (!r.ok) { status(r.json.error ?? `run failed (${r.status})`, 'bad'); return; }
     state.run = r.json;
     selectTab('cell');
@@ -216,7 +216,7 @@ async function run() {
     const rep = r.json.run;
     $('verdict').textContent = `${rep.verdict.replace(/_/g, ' ')}${faults.length ? ` (fault ${faults.join(', ')})` : ''}: ` +
       `${rep.welds.length} weld${rep.welds.length === 1 ? '' : 's'}, ${rep.goals.filter((g) => g.verified).length}/${rep.goals.length} goals verified, ` +
-      `${rep.sim_time_s.toFixed(1)} s simulated`;
+      `${rep.sim_time_s.toFixed(1)} s simulated` + replanText(rep.replan);
     $('verdict').dataset.verdict = rep.verdict;
     $('verdict').className = rep.verdict === 'all_verified' ? 'ok' : 'bad';
     renderEvents(rep);
@@ -227,9 +227,26 @@ async function run() {
   } finally { end(ctl); }
 }
 
+// What `run --replan` did, in a few words: how many repaired plans, and why it stopped.
+function replanText(replan) {
+  if (!replan) return '';
+  const n = replan.replans ?? 0;
+  const made = n === 0 ? 'no replan needed' : `replanned ${n}× after ${n === 1 ? 'a failure' : `${n} failures`}`;
+  return `; ${made}${replan.stopped ? ` (stopped: ${replan.stopped})` : ''}`;
+}
+
 function renderEvents(rep) {
   const ul = $('events');
   ul.replaceChildren();
+  for (const a of rep.replan?.attempts ?? []) {
+    if (!a.failure) continue;
+    const li = document.createElement('li');
+    li.className = 'bad';
+    li.dataset.replan = 'failure';
+    li.textContent = `failed at step ${a.failure.step}, t = ${a.failure.time.toFixed(2)} s: ${a.failure.command}: ${a.failure.reason}; replanned from the observed cell`;
+    li.addEventListener('click', () => cell.setTime(a.failure.time));
+    ul.append(li);
+  }
   for (const s of rep.steps) {
     for (const c of s.commands) {
       const li = document.createElement('li');
