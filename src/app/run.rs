@@ -9,7 +9,7 @@ pub mod replan;
 use super::failure::Failure;
 use super::input::{Input, Source};
 use super::json;
-use super::lower::{Lowered, lower_solved, solve};
+use super::lower::{Lowered, lower_solved, solve_for_sim};
 use super::options::PlanOptions;
 use super::progress::{Phase, Progress};
 use serde_json::{Value, json};
@@ -35,7 +35,7 @@ pub fn run(
     faults: &[sim::Fault],
     progress: &dyn Progress,
 ) -> Result<Ran, Failure> {
-    let lowered = lower_solved(solve(input, opts, plan_file, progress)?, progress)?;
+    let lowered = lower_solved(solve_for_sim(input, opts, plan_file, progress)?, progress)?;
     simulate(lowered, input.name(), faults, progress)
 }
 
@@ -72,7 +72,7 @@ pub fn run_replanning(
     max_replans: usize,
     progress: &dyn Progress,
 ) -> Result<Ran, Failure> {
-    let lowered = lower_solved(solve(input, opts, plan_file, progress)?, progress)?;
+    let lowered = lower_solved(solve_for_sim(input, opts, plan_file, progress)?, progress)?;
     simulate_replanning(lowered, input.name(), faults, max_replans, opts, progress)
 }
 
