@@ -150,10 +150,17 @@ pub fn simulate_replanning(
     };
     let cell_failed = cell.failure.is_some();
     let mut report = cell.finish();
+    let step_base = attempts.last().map_or(0, |a| a.step_base);
     if let Some(s) = stopped {
         s.apply(&mut report, cell_failed);
+        // A script error counts the program's own steps; the report counts the cell's.
+        if !cell_failed
+            && s.is_script_error()
+            && let Some(f) = &mut report.failure
+        {
+            f.step = f.step.map(|x| x + step_base);
+        }
     }
-    let step_base = attempts.last().map_or(0, |a| a.step_base);
     Ok(Ran {
         lowered: attempts
             .last()
