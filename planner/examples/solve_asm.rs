@@ -1,5 +1,7 @@
-//! Plans one `.asm` file with the welding prelude and prints the outcome and timings:
-//! `cargo run -p planner --release --example solve_asm -- FILE [auto|graphplan|ff|bfs] [--optimal]`.
+//! Plans one `.asm` file with the welding prelude (or a PDDL domain and problem) and prints
+//! the outcome and timings:
+//! `cargo run -p planner --release --example solve_asm -- (FILE.asm | DOMAIN PROBLEM) [auto|graphplan|ff|bfs|sat] [--optimal]`;
+//! WORK_IMPROVE, WORK_SAT and WORK_POSTPROCESS override the work budgets.
 //! A developer's tool for profiling the planner without the CLI.
 
 use planner::{Engine, Options, Outcome};
@@ -11,10 +13,12 @@ fn main() {
         eprintln!("usage: solve_asm FILE [auto|graphplan|ff|bfs] [--optimal]");
         std::process::exit(2);
     };
-    let engine = match args.get(1).map(String::as_str) {
+    let pddl = path.ends_with(".pddl");
+    let engine = match args.get(if pddl { 2 } else { 1 }).map(String::as_str) {
         Some("graphplan") => Engine::Graphplan,
         Some("ff") => Engine::Ff,
         Some("bfs") => Engine::Bfs,
+        Some("sat") => Engine::Sat,
         _ => Engine::Auto,
     };
     let optimal = args.iter().any(|a| a == "--optimal");
@@ -27,11 +31,34 @@ fn main() {
     let t0 = Instant::now();
     let mut db = lang::SourceDb::new();
     let file = db.add(path.clone(), text);
-    let compiled = lang::compile(&mut db, file, &preludes);
-    let Some(program) = compiled.program else {
-        eprint!("{}", lang::render_text(&db, &compiled.diagnostics, false));
+    let (program, diagnostics) = if pddl {
+        let Some(prob) = args.get(1) else {
+            eprintln!("a PDDL domain needs its problem");
+            std::process::exit(2);
+        };
+        let ptext = std::fs::read_to_string(prob).unwrap_or_else(|e| panic!("{prob}: {e}"));
+        let pfile = db.add(prob.clone(), ptext);
+        lang::pddl::read(&db, file, pfile)
+    } else {
+        let c = lang::compile(&mut db, file, &preludes);
+        (c.program, c.diagnostics)
+    };
+    let Some(program) = program else {
+        eprint!("{}", lang::render_text(&db, &diagnostics, false));
         std::process::exit(1);
     };
+    // Work budgets from the environment, for calibrating them (docs/benchmarks.md).
+    let mut work = planner::WorkBudgets::default();
+    let env = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<u64>().ok());
+    if let Some(n) = env("WORK_IMPROVE") {
+        work.improve = n;
+    }
+    if let Some(n) = env("WORK_SAT") {
+        work.sat_conflicts = n;
+    }
+    if let Some(n) = env("WORK_POSTPROCESS") {
+        work.postprocess = n;
+    }
     let t1 = Instant::now();
     let task = planner::ground(&program).unwrap_or_else(|e| panic!("{e}"));
     let t2 = Instant::now();
@@ -40,6 +67,7 @@ fn main() {
         &Options {
             engine,
             optimal,
+            work,
             ..Options::default()
         },
     );

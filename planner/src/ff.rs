@@ -1,4 +1,5 @@
-//! The satisficing engine, FF-style: independent goal groups first (the agenda), else
+//! The satisficing engine, FF-style: independent goal groups first (the agenda, then a
+//! bounded whole-task attempt at a shorter plan), else
 //! enforced hill climbing on h_FF with helpful actions, then complete greedy best-first search
 //! when hill climbing stalls. Relaxed dead ends (h = ∞) are exact dead ends and are pruned.
 //! The sequential plan is packed into parallel steps. Not optimal; knows no planning graph.
@@ -13,7 +14,7 @@ use crate::vocab::{Engine, Options, Outcome, Stats, Why, limit, solved, unsolvab
 use std::time::Instant;
 
 /// Runs the goal agenda, else enforced hill climbing, then greedy best-first search.
-pub(crate) fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
+pub(crate) fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
     let t0 = Instant::now();
     let mut h = Relaxed::new(task);
     let start = {
@@ -31,7 +32,24 @@ pub(crate) fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Sta
                 Engine::Ff,
                 format!("goal agenda: {groups} independent goal groups"),
             ));
-            Ok(Some(seq))
+            // Groups planned apart repeat shared moves (logistics' trucks): hill climbing on
+            // the whole task, within a budget of work that shrinks as the task grows, may
+            // find a shorter plan. Any limit keeps the agenda's plan.
+            let evals = opts.work.whole_task / (task.ops.len() as u64).max(1);
+            match hill_climb(task, &mut h, &start, &budget.with_work(evals)) {
+                Ok(Some(whole)) if whole.len() < seq.len() => {
+                    stats.attempts.push((
+                        Engine::Ff,
+                        format!(
+                            "whole-task hill climbing: {} actions against the agenda's {}",
+                            whole.len(),
+                            seq.len()
+                        ),
+                    ));
+                    Ok(Some(whole))
+                }
+                Ok(_) | Err(_) => Ok(Some(seq)),
+            }
         }
         Ok(None) => match hill_climb(task, &mut h, &start, budget) {
             Ok(Some(seq)) => Ok(Some(seq)),
@@ -52,7 +70,12 @@ pub(crate) fn run(task: &Task, _opts: &Options, budget: &Budget, stats: &mut Sta
     match result {
         Ok(Some(seq)) => {
             let t1 = Instant::now();
-            let plan = crate::postprocess::shorten_within(task, &pack(task, &seq), budget);
+            let plan = crate::postprocess::shorten_within(
+                task,
+                &pack(task, &seq),
+                budget,
+                opts.work.postprocess,
+            );
             stats.phase("pack", t1);
             stats.attempts.push((
                 Engine::Ff,

@@ -359,6 +359,9 @@ impl Search<'_, '_> {
             while next[pos] < opts.len() {
                 let c = opts[next[pos]];
                 next[pos] += 1;
+                // Work is the choices tried, each costing its compatibility test: counting
+                // nodes alone lets one node's assignment run for seconds.
+                self.budget.spend(1 + chosen.len() as u64)?;
                 if self.compatible(c, &chosen, k) {
                     chosen.push((pos, c));
                     placed = true;

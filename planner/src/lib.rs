@@ -32,10 +32,10 @@ pub use explain::{
     describe_fact, limit_progress, outcome_diagnostic, render_plan, render_stats, render_why,
 };
 pub use ground::{GroundError, MAX_OPS, ground, ground_with, ground_with_limit};
-pub use solve::{AUTO_WORK_NODES, ENGINES, solve};
+pub use solve::{ENGINES, solve};
 pub use task::{Fact, FactId, OpId, Operator, Plan, Task};
 pub use validate::{PlanFault, validate};
 pub use vocab::{
     BoundSource, Bounds, Clock, DEFAULT_MAX_MEMORY_MB, Engine, Limit, MAX_TIMEOUT_SECS, Options,
-    Outcome, Stats, Structure, Why,
+    Outcome, Stats, Structure, Why, WorkBudgets,
 };

@@ -10,19 +10,17 @@
 
 use crate::bits::BitSet;
 use crate::budget::Budget;
+use crate::fxhash::{FxHashMap, FxHasher};
 use crate::pack::pack;
-use crate::task::apply;
 use crate::task::{OpId, Plan, Task};
 use crate::validate::validate;
-use std::collections::{HashMap, VecDeque};
+use std::collections::VecDeque;
+use std::hash::Hasher;
 
 /// States the neighbourhood graph may hold over all rounds of one call.
 pub const MAX_STATES: usize = 400_000;
 /// Bytes of states the neighbourhood graph may hold (less when the budget says so).
 const MAX_STATE_BYTES: usize = 128 << 20;
-/// Work one call may spend, in words of state touched (a state copy costs its length in
-/// words, an applicability test its precondition count): a few hundred milliseconds.
-pub const WORK: usize = 400_000_000;
 
 /// Counted work: deterministic, unlike a time slice.
 struct Work {
@@ -31,34 +29,32 @@ struct Work {
 }
 
 impl Work {
-    fn spend(&mut self, n: usize) -> bool {
+    fn spend(&mut self, n: usize) {
         self.left = self.left.saturating_sub(n);
-        self.left > 0
-    }
-
-    fn apply(&mut self, task: &Task, s: &BitSet, o: OpId) -> BitSet {
-        self.spend(self.words);
-        apply(task, s, &[o])
     }
 }
 
 /// A plan no longer than `plan` in actions or steps, as short as the budget finds.
 pub fn shorten(task: &Task, plan: &Plan) -> Plan {
-    shorten_within(task, plan, &Budget::new(&crate::vocab::Options::default()))
+    let opts = crate::vocab::Options::default();
+    shorten_within(task, plan, &Budget::new(&opts), opts.work.postprocess)
 }
 
 /// [`shorten`] under a budget: the clock and cancel flag stop it early, the memory bound
-/// caps the neighbourhood graph.
-pub fn shorten_within(task: &Task, plan: &Plan, budget: &Budget) -> Plan {
+/// caps the neighbourhood graph, and `work` (words of state touched: a state copy costs its
+/// length in words, an applicability test its precondition count) bounds the effort.
+pub fn shorten_within(task: &Task, plan: &Plan, budget: &Budget, work: u64) -> Plan {
     let mut best = plan.clone();
+    let succ = Successors::new(task);
     let mut seq = plan.linearize();
     let mut per_state = 16usize;
     let words = task.facts.len().div_ceil(64).max(1);
     let mut work = Work {
-        left: WORK,
+        left: usize::try_from(work).unwrap_or(usize::MAX),
         words: words + 4,
     };
-    let state_bytes = words * 8 * 2 + 96;
+    // Its words in the arena, its chain link and hash slot, its edge list and flags.
+    let state_bytes = words * 8 + 80;
     let max_states = MAX_STATES
         .min(MAX_STATE_BYTES / state_bytes)
         .min(budget.max_bytes / 4 / state_bytes);
@@ -69,7 +65,7 @@ pub fn shorten_within(task: &Task, plan: &Plan, budget: &Budget) -> Plan {
         let mut used = max_states;
         if work.left > 0
             && let Some((found, n)) =
-                neighbourhood(task, &seq, per_state, max_states, budget, &mut work)
+                neighbourhood(task, &succ, &seq, per_state, max_states, budget, &mut work)
         {
             used = n;
             if found.len() < seq.len() {
@@ -117,7 +113,8 @@ fn goal_holds(task: &Task, s: &BitSet) -> bool {
 /// that no longer applies, whenever the goal still holds without them.
 pub fn eliminate(task: &Task, seq: &[OpId]) -> Vec<OpId> {
     let mut work = Work {
-        left: WORK,
+        left: usize::try_from(crate::vocab::WorkBudgets::default().postprocess)
+            .unwrap_or(usize::MAX),
         words: task.facts.len().div_ceil(64) + 4,
     };
     eliminate_within(task, seq, &mut work)
@@ -184,18 +181,92 @@ impl Successors {
         Successors { by_first, free }
     }
 
-    fn of(&self, task: &Task, s: &BitSet, out: &mut Vec<OpId>, work: &mut Work) {
+    fn of(&self, task: &Task, s: &[u64], out: &mut Vec<OpId>, work: &mut Work) {
         out.clear();
         out.extend(self.free.iter().copied());
-        for f in s.iter() {
-            work.spend(self.by_first[f].len() + 1);
-            for &o in &self.by_first[f] {
-                if applies(task, s, o) {
-                    out.push(o);
+        for (wi, &w) in s.iter().enumerate() {
+            let mut w = w;
+            while w != 0 {
+                let f = wi * 64 + w.trailing_zeros() as usize;
+                w &= w - 1;
+                let Some(users) = self.by_first.get(f) else {
+                    continue;
+                };
+                work.spend(users.len() + 1);
+                for &o in users {
+                    if task.op(o).pre.iter().all(|p| has(s, p.idx())) {
+                        out.push(o);
+                    }
                 }
             }
         }
         out.sort_unstable();
+    }
+}
+
+fn has(s: &[u64], i: usize) -> bool {
+    s.get(i / 64).is_some_and(|w| w & (1u64 << (i % 64)) != 0)
+}
+
+/// The neighbourhood graph's states, one flat arena of words, interned through an Fx hash
+/// with chaining: no allocation per state (hashing and allocating boxed bitsets cost more
+/// than the search itself).
+struct Arena {
+    words: usize,
+    data: Vec<u64>,
+    heads: FxHashMap<u64, u32>,
+    chain: Vec<u32>,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl Arena {
+    fn len(&self) -> usize {
+        self.chain.len()
+    }
+
+    fn get(&self, id: u32) -> &[u64] {
+        let at = id as usize * self.words;
+        &self.data[at..at + self.words]
+    }
+
+    /// The id of the state in `scratch`, adding it when new; `true` when it was new.
+    fn intern(&mut self, scratch: &[u64]) -> (u32, bool) {
+        let mut h = FxHasher::default();
+        for &w in scratch {
+            h.write_u64(w);
+        }
+        let key = h.finish();
+        let head = self.heads.get(&key).copied().unwrap_or(NONE);
+        let mut cur = head;
+        while cur != NONE {
+            if self.get(cur) == scratch {
+                return (cur, false);
+            }
+            cur = self.chain[cur as usize];
+        }
+        let id = self.chain.len() as u32;
+        self.data.extend_from_slice(scratch);
+        self.chain.push(head);
+        self.heads.insert(key, id);
+        (id, true)
+    }
+
+    /// The state `id` with operator `o` applied, into `scratch`.
+    fn successor(&self, task: &Task, id: u32, o: OpId, scratch: &mut Vec<u64>) {
+        scratch.clear();
+        scratch.extend_from_slice(self.get(id));
+        let op = task.op(o);
+        for d in &op.del {
+            if let Some(w) = scratch.get_mut(d.idx() / 64) {
+                *w &= !(1u64 << (d.idx() % 64));
+            }
+        }
+        for a in &op.add {
+            if let Some(w) = scratch.get_mut(a.idx() / 64) {
+                *w |= 1u64 << (a.idx() % 64);
+            }
+        }
     }
 }
 
@@ -204,43 +275,38 @@ impl Successors {
 /// goal state. `None` when a limit stopped it; otherwise the path and the states it held.
 fn neighbourhood(
     task: &Task,
+    succ: &Successors,
     seq: &[OpId],
     per_state: usize,
     room: usize,
     budget: &Budget,
     work: &mut Work,
 ) -> Option<(Vec<OpId>, usize)> {
-    let succ = Successors::new(task);
-    let mut ids: HashMap<BitSet, u32> = HashMap::new();
-    let mut states: Vec<BitSet> = Vec::new();
+    let words = task.facts.len().div_ceil(64).max(1);
+    let mut states = Arena {
+        words,
+        data: Vec::new(),
+        heads: FxHashMap::default(),
+        chain: Vec::new(),
+    };
     let mut edges: Vec<Vec<(u32, OpId)>> = Vec::new();
     let mut expanded: Vec<bool> = Vec::new();
-    let mut intern = |s: BitSet,
-                      states: &mut Vec<BitSet>,
-                      edges: &mut Vec<Vec<(u32, OpId)>>,
-                      expanded: &mut Vec<bool>|
-     -> u32 {
-        if let Some(&id) = ids.get(&s) {
-            return id;
-        }
-        let id = states.len() as u32;
-        ids.insert(s.clone(), id);
-        states.push(s);
-        edges.push(Vec::new());
-        expanded.push(false);
-        id
-    };
+    let mut scratch: Vec<u64> = initial(task).words().to_vec();
+    scratch.resize(words, 0);
     // The plan's own trajectory.
-    let mut trajectory = vec![intern(
-        initial(task),
-        &mut states,
-        &mut edges,
-        &mut expanded,
-    )];
+    let (start, _) = states.intern(&scratch);
+    edges.push(Vec::new());
+    expanded.push(false);
+    let mut trajectory = vec![start];
     for &o in seq {
         let last = trajectory[trajectory.len() - 1];
-        let next = work.apply(task, &states[last as usize], o);
-        let id = intern(next, &mut states, &mut edges, &mut expanded);
+        work.spend(work.words);
+        states.successor(task, last, o, &mut scratch);
+        let (id, new) = states.intern(&scratch);
+        if new {
+            edges.push(Vec::new());
+            expanded.push(false);
+        }
         // The plan's own edges, whether or not its states get expanded.
         edges[last as usize].push((id, o));
         trajectory.push(id);
@@ -258,16 +324,18 @@ fn neighbourhood(
                 continue;
             }
             expanded[sid as usize] = true;
-            succ.of(task, &states[sid as usize], &mut buf, work);
+            succ.of(task, states.get(sid), &mut buf, work);
             for &o in &buf {
-                let child = work.apply(task, &states[sid as usize], o);
-                let n0 = states.len();
-                let cid = intern(child, &mut states, &mut edges, &mut expanded);
-                edges[sid as usize].push((cid, o));
-                if states.len() > n0 {
+                work.spend(work.words);
+                states.successor(task, sid, o, &mut scratch);
+                let (cid, new) = states.intern(&scratch);
+                if new {
+                    edges.push(Vec::new());
+                    expanded.push(false);
                     fresh += 1;
                     queue.push_back(cid);
                 }
+                edges[sid as usize].push((cid, o));
             }
             if states.len() >= room || work.left == 0 {
                 break 'roots;
@@ -278,13 +346,13 @@ fn neighbourhood(
         }
     }
     // Breadth-first shortest path over the graph (unit costs).
-    let mut parent: Vec<Option<(u32, OpId)>> = vec![None; states.len()];
-    let mut seen = vec![false; states.len()];
-    let start = trajectory[0];
+    let n = states.len();
+    let mut parent: Vec<Option<(u32, OpId)>> = vec![None; n];
+    let mut seen = vec![false; n];
     seen[start as usize] = true;
     let mut queue = VecDeque::from([start]);
     while let Some(sid) = queue.pop_front() {
-        if goal_holds(task, &states[sid as usize]) {
+        if task.goal.iter().all(|g| has(states.get(sid), g.idx())) {
             let mut path = Vec::new();
             let mut cur = sid;
             while let Some((p, o)) = parent[cur as usize] {
@@ -292,7 +360,7 @@ fn neighbourhood(
                 cur = p;
             }
             path.reverse();
-            return Some((path, states.len()));
+            return Some((path, n));
         }
         for &(cid, o) in &edges[sid as usize] {
             if !seen[cid as usize] {
@@ -302,5 +370,5 @@ fn neighbourhood(
             }
         }
     }
-    Some((seq.to_vec(), states.len()))
+    Some((seq.to_vec(), n))
 }

@@ -34,10 +34,6 @@ fn engine_fn(engine: Engine) -> EngineFn {
     }
 }
 
-/// Search nodes `auto` spends improving or proving FF's plan: a budget of work, so the
-/// answer is the same on every machine.
-pub const AUTO_WORK_NODES: u64 = 200_000;
-
 /// Plans `task` with the engine and limits in `opts`.
 pub fn solve(task: &Task, opts: &Options) -> Outcome {
     let mut budget = Budget::new(opts);
@@ -125,9 +121,9 @@ fn trivial(task: &Task, stats: &mut Stats) -> Option<Outcome> {
 }
 
 /// Cheap first: FF's plan, the resource-landmark lower bound, and when they do not meet,
-/// Graphplan's levels between them within `AUTO_WORK_NODES` (its plan is then optimal, or its
-/// failures prove FF's plan optimal or raise the bound). With `optimal`, Graphplan's levels
-/// must finish: its answer stands, FF's plan only as the ceiling.
+/// Graphplan's levels between them within `opts.work.improve` (its plan is then optimal, or
+/// its failures prove FF's plan optimal or raise the bound). With `optimal`, the SAT engine
+/// answers (it proves what Graphplan's search cannot).
 fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
     if opts.optimal {
         // SAT between FF's plan and the lower bound proves what Graphplan's search cannot.
@@ -139,20 +135,14 @@ fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> 
         .bounds
         .raise(bound.bound(&task.goal), BoundSource::ResourceLandmarks);
     stats.phase("landmarks", t0);
-    // Under --optimal FF only offers a ceiling, so it gets a budget of work.
-    let ff_budget = if opts.optimal {
-        budget.with_work(AUTO_WORK_NODES)
-    } else {
-        budget.clone()
-    };
-    let ff_out = ff::run(task, opts, &ff_budget, stats);
+    let ff_out = ff::run(task, opts, budget, stats);
     let (plan, ff_stats) = match ff_out {
         Outcome::Solved { plan, stats, .. } => (plan, stats),
         Outcome::Unsolvable { .. } => {
             // FF's exhaustion names every goal; Graphplan's proof names the ones that
             // conflict, when it finds one within the budget of work.
             let mut st = ff_out.stats().clone();
-            return match graphplan::run(task, opts, &budget.with_work(AUTO_WORK_NODES), &mut st) {
+            return match graphplan::run(task, opts, &budget.with_work(opts.work.improve), &mut st) {
                 gp @ Outcome::Unsolvable { .. } => gp,
                 Outcome::Solved { .. } | Outcome::LimitReached { .. } => ff_out,
             };
@@ -180,11 +170,7 @@ fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> 
         return solved(plan, Engine::Ff, stats);
     }
     // Between the bounds: step-optimal search below FF's plan.
-    let work = if opts.optimal {
-        budget.clone()
-    } else {
-        budget.with_work(AUTO_WORK_NODES)
-    };
+    let work = budget.with_work(opts.work.improve);
     let mut bound = Some(bound);
     let answer = graphplan::levels(
         task,
@@ -221,7 +207,6 @@ fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> 
             ));
             solved(plan, Engine::Ff, stats)
         }
-        Err(l) if opts.optimal => limit(l, stats),
         Err(Limit::Cancelled) => limit(Limit::Cancelled, stats),
         Err(l) => {
             stats.attempts.push((

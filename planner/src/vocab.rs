@@ -56,6 +56,36 @@ pub struct Options {
     pub cancel: Option<Arc<AtomicBool>>,
     /// The clock limits are measured on. Only limits read it: answers never depend on it.
     pub clock: Clock,
+    /// Budgets of counted work the engines spend before settling for what they have.
+    pub work: WorkBudgets,
+}
+
+/// Budgets of counted work (never time): with them an answer is the same on every machine.
+/// The defaults are calibrated to a few hundred milliseconds each on the IPC corpus
+/// (docs/benchmarks.md, "Work budgets").
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WorkBudgets {
+    /// Graphplan work `auto` spends below FF's plan, in search steps (goal-set nodes plus
+    /// achiever choices tried).
+    pub improve: u64,
+    /// SAT solver conflicts over all horizons of one SAT run.
+    pub sat_conflicts: u64,
+    /// Plan post-processing work, in words of state touched.
+    pub postprocess: u64,
+    /// After the goal agenda's plan, FF's hill climbing on the whole task for a shorter one
+    /// (groups planned apart repeat moves), in heuristic evaluations times operators.
+    pub whole_task: u64,
+}
+
+impl Default for WorkBudgets {
+    fn default() -> WorkBudgets {
+        WorkBudgets {
+            improve: 2_000_000,
+            sat_conflicts: 2_000_000,
+            postprocess: 4_000_000,
+            whole_task: 50_000_000,
+        }
+    }
 }
 
 impl Options {

@@ -11,50 +11,9 @@ use planner::{Engine, Options, Outcome, Task};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use std::time::Duration;
-use support::TaskBuilder;
-
-#[derive(Clone, Debug)]
-struct OpSpec {
-    pre: Vec<u32>,
-    add: Vec<u32>,
-    del: Vec<u32>,
-    res: Vec<u32>,
-}
-
-fn op_spec(n: u32) -> impl Strategy<Value = OpSpec> {
-    (
-        prop::collection::vec(0..n, 0..=2),
-        prop::collection::vec(0..n, 1..=2),
-        prop::collection::vec(0..n, 0..=2),
-        prop::collection::vec(0..2u32, 0..=1),
-    )
-        .prop_map(|(pre, add, del, res)| OpSpec { pre, add, del, res })
-}
 
 fn task() -> impl Strategy<Value = Task> {
-    (2..=6u32)
-        .prop_flat_map(|n| {
-            (
-                Just(n),
-                prop::collection::vec(op_spec(n), 1..=8),
-                prop::collection::vec(0..n, 0..=3),
-                prop::collection::vec(0..n, 1..=3),
-            )
-        })
-        .prop_map(|(n, ops, init, goal)| {
-            let mut b = TaskBuilder::new(n as usize);
-            let mut init = init;
-            init.sort();
-            init.dedup();
-            let mut goal = goal;
-            goal.sort();
-            goal.dedup();
-            b = b.init(&init).goal(&goal);
-            for o in ops {
-                b = b.op(&o.pre, &o.add, &o.del, &o.res);
-            }
-            b.build()
-        })
+    support::random::task(6, 8, 3)
 }
 
 fn config() -> Config {

@@ -87,6 +87,7 @@ impl PlanOptions {
             max_memory_mb: self.max_memory.or(self.default_memory),
             cancel: self.cancel.clone(),
             clock: planner::Clock::start(),
+            work: planner::WorkBudgets::default(),
         })
     }
 }

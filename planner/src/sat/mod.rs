@@ -3,7 +3,7 @@
 //! the resource landmarks and the graph level where the goals first appear non-mutex are the
 //! lower bound; only the horizons between them are solved, from the bound upward: SAT at k is
 //! a k-step plan, UNSAT proves none exists, so the first SAT horizon (or FF's plan, when every
-//! horizon below it is UNSAT) is optimal. Work is counted in solver conflicts, so an answer
+//! horizon below it is UNSAT) is optimal. Work is counted in solver conflicts (`Options::work`), so an answer
 //! never depends on the machine's speed; the formula is counted before it is allocated.
 //! Knows nothing of the CLI; decoded plans still pass `solve`'s `validate` gate.
 
@@ -22,9 +22,6 @@ use solver::{Answer, Solver};
 use std::time::Instant;
 
 pub use encode::Size as FormulaSize;
-
-/// Conflicts the solver may spend over all horizons of one run (the work budget; deterministic).
-pub const CONFLICT_BUDGET: u64 = 2_000_000;
 
 /// Conflicts between two looks at the clock and the cancel flag.
 const CHUNK: u64 = 20_000;
@@ -100,7 +97,7 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
             k,
             &mut mutexes,
             budget,
-            &mut spent,
+            (&mut spent, opts.work.sat_conflicts),
         ) {
             Ok(Some(plan)) => break Ok(Some(plan)),
             Ok(None) => {
@@ -219,7 +216,7 @@ fn horizon(
     k: usize,
     mutexes: &mut Vec<Vec<(FactId, FactId)>>,
     budget: &Budget,
-    spent: &mut u64,
+    (spent, max): (&mut u64, u64),
 ) -> Result<Option<Plan>, Limit> {
     budget.check()?;
     graph.build_to(k, budget)?;
@@ -256,11 +253,9 @@ fn horizon(
         &mut solver,
     );
     loop {
-        let left = CONFLICT_BUDGET.saturating_sub(*spent);
+        let left = max.saturating_sub(*spent);
         if left == 0 {
-            return Err(Limit::Work {
-                nodes: CONFLICT_BUDGET,
-            });
+            return Err(Limit::Work { nodes: max });
         }
         let before = solver.spent();
         let answer = solver.solve(left.min(CHUNK));

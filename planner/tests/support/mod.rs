@@ -2,6 +2,8 @@
 //! and `check_plan`, the one function that turns a planning run into comparable text.
 #![allow(dead_code)]
 
+pub mod random;
+
 use lang::model::{ActionId, ObjectId, PredId, Program};
 use planner::{Fact, FactId, Operator, Options, Outcome, Task};
 
