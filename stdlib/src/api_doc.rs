@@ -11,7 +11,7 @@ pub fn render() -> String {
     for (group, title, blurb) in GROUPS {
         s.push_str(&format!("\n## {title}\n\n{blurb}\n\n"));
         s.push_str("| function | arguments | returns | meaning |\n|---|---|---|---|\n");
-        for f in CATALOGUE.iter().filter(|f| f.group == *group) {
+        for f in CATALOGUE.iter().filter(|f| f.group() == *group) {
             s.push_str(&row(f));
         }
     }

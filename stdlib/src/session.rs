@@ -3,7 +3,7 @@
 //! collected or verified). The engine converts arguments; the runtime sets the session up.
 
 use crate::call::RobotCall;
-use crate::catalogue::{FnSpec, Group};
+use crate::catalogue::{Command, FnSpec, Func, LogFn, ProgramFn, Query};
 use crate::engine::{self, Arg, Host, Limits, ObjHandle};
 use crate::robot::RobotResult;
 use crate::scene::{Handle, Kind, SceneFact, SceneObject, SceneSpec};
@@ -96,11 +96,11 @@ impl Session {
         if let Mode::Scene = self.mode {
             return self.declare(spec, args, pos);
         }
-        match spec.group {
-            Group::Command => self.command(spec, args, pos),
-            Group::Query => self.query(spec, args, pos),
-            Group::Log => self.log(spec, args, pos),
-            Group::Program => self.structure(spec, args, pos),
+        match spec.func {
+            Func::Command(c) => self.command(c, args, pos),
+            Func::Query(q) => self.query(q, args, pos),
+            Func::Log(l) => self.log(l, args, pos),
+            Func::Program(p) => self.structure(spec, p, args, pos),
         }
     }
 
@@ -127,7 +127,7 @@ impl Session {
         }
     }
 
-    fn command(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
+    fn command(&self, c: Command, args: &[Arg], pos: Position) -> CallResult {
         for a in args {
             if let Arg::Object(h) = a {
                 self.handle(*h, pos)?;
@@ -145,47 +145,51 @@ impl Session {
         }
         let o = |i: usize| args.get(i).map_or(Handle(u32::MAX), Arg::object);
         let x = |i: usize| args.get(i).map_or(f64::NAN, Arg::number);
-        let call = match spec.name {
-            "pick_and_place" => RobotCall::PickAndPlace {
+        let call = match c {
+            Command::PickAndPlace => RobotCall::PickAndPlace {
                 robot: o(0),
                 from: o(1),
                 to: o(2),
                 object: o(3),
             },
-            "offset_x" | "offset_y" => {
+            Command::OffsetX | Command::OffsetY => {
                 let mm = x(1);
                 if !mm.is_finite() {
+                    let name = if c == Command::OffsetX {
+                        "offset_x"
+                    } else {
+                        "offset_y"
+                    };
                     return Err(fail(
-                        format!("{}: the offset must be a finite number of mm", spec.name),
+                        format!("{name}: the offset must be a finite number of mm"),
                         pos,
                     ));
                 }
-                if spec.name == "offset_x" {
+                if c == Command::OffsetX {
                     RobotCall::OffsetX { object: o(0), mm }
                 } else {
                     RobotCall::OffsetY { object: o(0), mm }
                 }
             }
-            "open" => RobotCall::Open {
+            Command::Open => RobotCall::Open {
                 robot: o(0),
                 fastener: o(1),
             },
-            "close" => RobotCall::Close {
+            Command::Close => RobotCall::Close {
                 robot: o(0),
                 fastener: o(1),
             },
-            "weld" => RobotCall::Weld {
+            Command::Weld => RobotCall::Weld {
                 robot: o(0),
                 a: o(1),
                 b: o(2),
             },
-            other => return Err(fail(format!("`{other}` is not a robot command"), pos)),
         };
         self.send(call, pos)
     }
 
-    fn query(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
-        if spec.name == "object" {
+    fn query(&self, q: Query, args: &[Arg], pos: Position) -> CallResult {
+        if q == Query::Object {
             let name = args.first().map_or("", Arg::text);
             return match self.scene.handle(name) {
                 Some(h) => Ok(Dynamic::from(ObjHandle(h))),
@@ -200,12 +204,12 @@ impl Session {
         }
         let obj = self.handle(args.first().map_or(Handle(u32::MAX), Arg::object), pos)?;
         let attr_name = args.get(1).map_or("", Arg::text);
-        match spec.name {
-            "name" => Ok(Dynamic::from(obj.name.clone())),
-            "type_name" => Ok(Dynamic::from(obj.type_name.clone())),
-            "kind" => Ok(Dynamic::from(obj.kind.as_str().to_string())),
-            "has_attr" => Ok(Dynamic::from(obj.attr(attr_name).is_some())),
-            "attr" => match obj.attr(attr_name) {
+        match q {
+            Query::Name => Ok(Dynamic::from(obj.name.clone())),
+            Query::TypeName => Ok(Dynamic::from(obj.type_name.clone())),
+            Query::Kind => Ok(Dynamic::from(obj.kind.as_str().to_string())),
+            Query::HasAttr => Ok(Dynamic::from(obj.attr(attr_name).is_some())),
+            Query::Attr => match obj.attr(attr_name) {
                 Some([x]) => Ok(Dynamic::from(*x)),
                 Some(_) => Err(fail(
                     format!(
@@ -216,23 +220,24 @@ impl Session {
                 )),
                 None => Err(fail(missing_attr(obj, attr_name), pos)),
             },
-            "attr_list" => match obj.attr(attr_name) {
+            Query::AttrList => match obj.attr(attr_name) {
                 Some(v) => Ok(Dynamic::from(
                     v.iter().map(|x| Dynamic::from(*x)).collect::<rhai::Array>(),
                 )),
                 None => Err(fail(missing_attr(obj, attr_name), pos)),
             },
-            other => Err(fail(format!("`{other}` is not a scene query"), pos)),
+            // Answered above, before an object is looked up.
+            Query::Object => Ok(Dynamic::UNIT),
         }
     }
 
-    fn log(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
+    fn log(&self, l: LogFn, args: &[Arg], pos: Position) -> CallResult {
         let value = match args.first() {
             Some(Arg::Any(d)) => d.clone(),
             _ => Dynamic::UNIT,
         };
-        let text = engine::display(&value, &self.scene, spec.name == "debug");
-        if spec.name == "to_string" {
+        let text = engine::display(&value, &self.scene, l == LogFn::Debug);
+        if l == LogFn::ToString {
             return Ok(Dynamic::from(text));
         }
         let Mode::Run(link) = &self.mode else {
@@ -261,13 +266,13 @@ impl Session {
         Ok(Dynamic::UNIT)
     }
 
-    fn structure(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
+    fn structure(&self, spec: &FnSpec, p: ProgramFn, args: &[Arg], pos: Position) -> CallResult {
         let n = match args.first() {
             Some(Arg::Int(i)) => *i,
             _ => 0,
         };
-        match spec.name {
-            "begin_step" => {
+        match p {
+            ProgramFn::BeginStep => {
                 let (open, last) = {
                     let st = self.state.borrow();
                     (st.open_step, st.last_step)
@@ -288,7 +293,7 @@ impl Session {
                 self.state.borrow_mut().open_step = Some(step);
                 self.send(RobotCall::BeginStep(step - 1), pos)
             }
-            "end_step" => {
+            ProgramFn::EndStep => {
                 let open = self.state.borrow().open_step;
                 if open != Some(n.max(0) as usize) {
                     let msg = match open {
@@ -306,7 +311,7 @@ impl Session {
                 drop(st);
                 r
             }
-            "track" => {
+            ProgramFn::Track => {
                 let robot = args.first().map_or(Handle(u32::MAX), Arg::object);
                 self.handle(robot, pos)?;
                 let Some(step) = self.state.borrow().open_step else {
@@ -320,16 +325,15 @@ impl Session {
                     pos,
                 )
             }
-            "scene_object" | "scene_init" | "scene_goal" => {
+            ProgramFn::SceneObject | ProgramFn::SceneInit | ProgramFn::SceneGoal => {
                 self.verify_declaration(spec, args, pos)
             }
-            other => Err(fail(format!("`{other}` is not a program function"), pos)),
         }
     }
 
     /// In a run, scene declarations must agree with the scene the robot was built from.
     fn verify_declaration(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
-        if spec.name != "scene_object" {
+        if spec.func != Func::Program(ProgramFn::SceneObject) {
             return Ok(Dynamic::UNIT);
         }
         let name = args.first().map_or("", Arg::text);
@@ -353,7 +357,11 @@ impl Session {
     /// Scene mode: collect declarations; stop quietly at the first other call.
     fn declare(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
         let r = self.declare_one(spec, args, pos);
-        if r.is_err() && spec.name.starts_with("scene_") {
+        let scene_call = matches!(
+            spec.func,
+            Func::Program(ProgramFn::SceneObject | ProgramFn::SceneInit | ProgramFn::SceneGoal)
+        );
+        if r.is_err() && scene_call {
             self.state.borrow_mut().scene_bad = true;
         }
         r
@@ -361,8 +369,8 @@ impl Session {
 
     fn declare_one(&self, spec: &FnSpec, args: &[Arg], pos: Position) -> CallResult {
         let mut st = self.state.borrow_mut();
-        match spec.name {
-            "scene_object" => {
+        match spec.func {
+            Func::Program(ProgramFn::SceneObject) => {
                 let name = args.first().map_or("", Arg::text).to_string();
                 if st.declared.handle(&name).is_some() {
                     return Err(fail(
@@ -396,7 +404,7 @@ impl Session {
                 });
                 Ok(Dynamic::UNIT)
             }
-            "scene_init" | "scene_goal" => {
+            Func::Program(ProgramFn::SceneInit | ProgramFn::SceneGoal) => {
                 let pred = args.first().map_or("", Arg::text).to_string();
                 let mut handles = Vec::new();
                 if let Some(Arg::Names(names)) = args.get(1) {
@@ -411,14 +419,20 @@ impl Session {
                     pred,
                     args: handles,
                 };
-                if spec.name == "scene_init" {
+                if spec.func == Func::Program(ProgramFn::SceneInit) {
                     st.declared.init.push(fact);
                 } else {
                     st.declared.goals.push(fact);
                 }
                 Ok(Dynamic::UNIT)
             }
-            _ => Err(Box::new(EvalAltResult::ErrorTerminated(Dynamic::UNIT, pos))),
+            // The first call that is not a declaration ends the scene's prologue.
+            Func::Command(_)
+            | Func::Query(_)
+            | Func::Log(_)
+            | Func::Program(ProgramFn::BeginStep | ProgramFn::EndStep | ProgramFn::Track) => {
+                Err(Box::new(EvalAltResult::ErrorTerminated(Dynamic::UNIT, pos)))
+            }
         }
     }
 }

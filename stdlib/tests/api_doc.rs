@@ -42,7 +42,7 @@ fn every_catalogue_function_is_documented_and_registered() {
         "weld",
     ] {
         let f = stdlib::catalogue::lookup(name).expect("the paper's six are in the catalogue");
-        assert_eq!(f.group, stdlib::catalogue::Group::Command);
+        assert_eq!(f.group(), stdlib::catalogue::Group::Command);
     }
 }
 
