@@ -13,6 +13,9 @@ use crate::task::Task;
 use crate::vocab::{Engine, Options, Outcome, Stats, Why, limit, solved, unsolvable};
 use std::time::Instant;
 
+/// The fewest heuristic evaluations worth a whole-task attempt after the goal agenda.
+const WHOLE_TASK_MIN_EVALS: u64 = 1000;
+
 /// Runs the goal agenda, else enforced hill climbing, then greedy best-first search.
 pub(crate) fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
     let t0 = Instant::now();
@@ -35,8 +38,13 @@ pub(crate) fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stat
             // Groups planned apart repeat shared moves (logistics' trucks): hill climbing on
             // the whole task, within a budget of work that shrinks as the task grows, may
             // find a shorter plan. Any limit keeps the agenda's plan.
+            // Under a thousand evaluations it would rarely get anywhere: not tried.
             let evals = opts.work.whole_task / (task.ops.len() as u64).max(1);
-            match hill_climb(task, &mut h, &start, &budget.with_work(evals)) {
+            let whole = match evals {
+                0..WHOLE_TASK_MIN_EVALS => Ok(None),
+                _ => hill_climb(task, &mut h, &start, &budget.with_work(evals)),
+            };
+            match whole {
                 Ok(Some(whole)) if whole.len() < seq.len() => {
                     stats.attempts.push((
                         Engine::Ff,

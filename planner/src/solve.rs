@@ -34,6 +34,9 @@ fn engine_fn(engine: Engine) -> EngineFn {
     }
 }
 
+/// Bytes of planning graph and memo `auto`'s improvement may build beyond the task.
+const IMPROVE_GRAPH_BYTES: usize = 16 << 20;
+
 /// Plans `task` with the engine and limits in `opts`.
 pub fn solve(task: &Task, opts: &Options) -> Outcome {
     let mut budget = Budget::new(opts);
@@ -170,7 +173,11 @@ fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> 
         return solved(plan, Engine::Ff, stats);
     }
     // Between the bounds: step-optimal search below FF's plan.
-    let work = budget.with_work(opts.work.improve);
+    // Its graph is capped too: building a large one costs seconds no work count sees.
+    let mut work = budget.with_work(opts.work.improve);
+    work.max_bytes = work
+        .max_bytes
+        .min(work.base_bytes.saturating_add(IMPROVE_GRAPH_BYTES));
     let mut bound = Some(bound);
     let answer = graphplan::levels(
         task,

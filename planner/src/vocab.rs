@@ -83,7 +83,7 @@ impl Default for WorkBudgets {
             improve: 2_000_000,
             sat_conflicts: 2_000_000,
             postprocess: 4_000_000,
-            whole_task: 50_000_000,
+            whole_task: 20_000_000,
         }
     }
 }

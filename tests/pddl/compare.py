@@ -58,8 +58,12 @@ def asmplan(binary, domain, problem, limit, work):
                            "--force", "--timeout", str(limit)], limit, work)
     steps = re.search(r"plan: (\d+) steps", out)
     engine = re.search(r"\(engine (\w+)", out)
+    bounds = re.search(r"bounds\s+lower (\d+) \(([^)]+)\)(?:, upper \d+)?(: optimal)?", out)
+    proof = "—"
+    if bounds:
+        proof = f"optimal ({bounds.group(2)})" if bounds.group(3) else f"≥ {bounds.group(1)} steps"
     if code == 0 and secs <= limit:
-        return {"solved": True, "time": secs, "len": plan_length(plan),
+        return {"solved": True, "time": secs, "len": plan_length(plan), "proof": proof,
                 "steps": int(steps.group(1)) if steps else None, "engine": engine.group(1) if engine else "?"}
     return {"solved": False, "time": secs, "code": code}
 
@@ -126,29 +130,35 @@ def main():
             rows.append((name, a, lama, opt))
 
     n = len(rows)
+    both = [(a, lama) for _, a, lama, _ in rows if a["solved"] and lama["solved"]]
+    within = sum(1 for a, lama in both if a["len"] <= 1.1 * lama["len"])
+    faster = sum(1 for a, lama in both if a["time"] <= lama["time"])
     lines = [
         "# asmplan and Fast Downward on the IPC corpus",
         "",
         f"Measured {datetime.date.today().isoformat()} on {machine()}, by `tests/pddl/compare.py`"
         f" (limit {args.limit} s wall clock per run, one run at a time).",
         "asmplan: `asmplan plan DOMAIN PROBLEM --timeout "
-        f"{args.limit}` (release build, default engine `auto`: Graphplan with a budget, then FF-style search).",
+        f"{args.limit}` (release build, default engine `auto`: FF with the goal agenda and plan post-processing,"
+        " then Graphplan between the bounds within a budget of work; `proof` is what the bounds show).",
         "Fast Downward (the `up-fast-downward` wheel): `--alias lama-first`, and `--search \"astar(lmcut())\"`"
         " whose length is the optimal sequential plan length.",
         "Times are wall-clock seconds of the whole process, parsing and grounding included; lengths count actions"
         " (asmplan's parallel steps in brackets). — means not solved within the limit.",
         "Corpus: `tests/pddl/` (gripper and logistics from the IPC; blocksworld, miconic and ferry written for asmplan).",
         "",
-        f"Solved: asmplan {totals['asmplan']}/{n}, lama-first {totals['lama']}/{n}, astar(lmcut()) {totals['lmcut']}/{n}.",
+        f"Solved: asmplan {totals['asmplan']}/{n}, lama-first {totals['lama']}/{n}, astar(lmcut()) {totals['lmcut']}/{n}."
+        f" Of the {len(both)} both solve, asmplan's plan is within 10% of lama-first's length on {within}"
+        f" and asmplan is no slower on {faster}.",
         "",
-        "| problem | asmplan s | asmplan length | engine | lama-first s | lama-first length | lmcut s | optimal length |",
-        "|---|---:|---:|---|---:|---:|---:|---:|",
+        "| problem | asmplan s | asmplan length | proof | engine | lama-first s | lama-first length | lmcut s | optimal length |",
+        "|---|---:|---:|---|---|---:|---:|---:|---:|",
     ]
     for name, a, lama, opt in rows:
         at, al = cell(a, True)
         lt, ll = cell(lama)
         ot, ol = cell(opt)
-        lines.append(f"| {name} | {at} | {al} | {a.get('engine', '—') if a['solved'] else '—'} | {lt} | {ll} | {ot} | {ol} |")
+        lines.append(f"| {name} | {at} | {al} | {a.get('proof', '—')} | {a.get('engine', '—') if a['solved'] else '—'} | {lt} | {ll} | {ot} | {ol} |")
     Path(args.out).write_text("\n".join(lines) + "\n")
     print(f"wrote {args.out}: asmplan {totals['asmplan']}/{n}, lama {totals['lama']}/{n}, lmcut {totals['lmcut']}/{n}")
 
