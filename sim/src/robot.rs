@@ -47,6 +47,7 @@ impl Cell {
         };
         let msg = failure.to_string();
         self.failure = Some(failure);
+        self.event(format!("failure: {msg}"));
         self.snapshot();
         Err(RobotError::new(msg))
     }
@@ -254,7 +255,7 @@ impl Robot for Cell {
     }
 
     fn begin_step(&mut self, step: usize) -> RobotResult {
-        self.step = Some(step);
+        self.step = Some(self.step_base + step);
         self.track = None;
         self.pending.clear();
         let _ = self.rules.begin_step(step);
@@ -273,7 +274,7 @@ impl Robot for Cell {
     fn end_step(&mut self, step: usize) -> RobotResult {
         let tracks = std::mem::take(&mut self.pending);
         if self.failure.is_none() {
-            self.step = Some(step);
+            self.step = Some(self.step_base + step);
             let _ = self.run_guarded(tracks);
         }
         if self.failure.is_none() {

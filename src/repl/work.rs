@@ -125,7 +125,11 @@ impl Session {
         }
     }
 
-    pub(super) fn run(&mut self) -> Reply {
+    pub(super) fn run(&mut self, rest: &str) -> Reply {
+        let (faults, replan) = match run_flags(rest) {
+            Ok(x) => x,
+            Err(e) => return Reply::say(e),
+        };
         let lowered = match self.lowered() {
             Ok(p) => p,
             Err(r) => return r,
@@ -134,14 +138,37 @@ impl Session {
             .path
             .as_ref()
             .map_or("<repl>".to_string(), |p| p.display().to_string());
-        match app::run::simulate(lowered, &name, &[], &app::Quiet) {
+        let ran = match replan {
+            Some(n) => app::run::simulate_replanning(
+                lowered,
+                &name,
+                &faults,
+                n,
+                &app::PlanOptions::default(),
+                &app::Quiet,
+            ),
+            None => app::run::simulate(lowered, &name, &faults, &app::Quiet),
+        };
+        match ran {
             Ok(ran) => {
                 let verdict = if ran.report.all_verified() {
-                    "all joints verified"
+                    "all joints verified".to_string()
                 } else {
-                    "execution did not verify every joint"
+                    match ran.failure() {
+                        Some(Failure::Exec { message, .. }) if ran.replan.is_some() => message,
+                        _ => "execution did not verify every joint".to_string(),
+                    }
                 };
-                Reply::say(format!("{}\n{verdict}", ran.report.human().trim_end()))
+                let log = ran.replan.as_ref().map_or(String::new(), |l| l.text());
+                Reply::say(format!(
+                    "{}\n{}{verdict}",
+                    ran.report.human().trim_end(),
+                    if log.is_empty() {
+                        String::new()
+                    } else {
+                        format!("{}\n", log.trim_end())
+                    }
+                ))
             }
             Err(f) => self.failure_reply(&f),
         }
@@ -158,15 +185,8 @@ impl Session {
         };
         let scene = stdlib::lower::scene_of(program);
         // Every object is bound to a variable of its (Rhai-safe) name, as in lowered scripts.
-        let names: Vec<&str> = scene.objects.iter().map(|o| o.name.as_str()).collect();
-        let idents = stdlib::names::unique_identifiers(names.iter().copied(), &[]);
-        let mut script = String::new();
-        for (ident, name) in idents.iter().zip(&names) {
-            script.push_str(&format!("let {ident} = object({name:?});\n"));
-        }
-        let prefix_lines = script.lines().count();
-        script.push_str(expr);
-        script.push('\n');
+        let snippet = stdlib::snippet::snippet(&scene, expr);
+        let script = snippet.script.as_str();
         if self.live_robot.is_none() {
             // The physics cell when the problem has geometry, else the symbolic recording robot.
             self.live_robot = Some(match sim::Cell::new(&scene, sim::SimConfig::default()) {
@@ -180,14 +200,14 @@ impl Session {
         let limits = stdlib::Limits::default();
         let (result, calls) = match live {
             LiveRobot::Physics(cell) => {
-                let r = stdlib::runtime::run(&script, cell.as_mut(), &scene, &limits);
+                let r = stdlib::runtime::run(script, cell.as_mut(), &scene, &limits);
                 let n = r.as_ref().map_or(0, |s| s.robot_calls);
                 let text = format!("ok: {n} command(s) carried out in the physics sandbox");
                 (r, vec![text])
             }
             LiveRobot::Symbolic(robot) => {
                 let before = robot.render().lines().count();
-                let r = stdlib::runtime::run(&script, robot.as_mut(), &scene, &limits);
+                let r = stdlib::runtime::run(script, robot.as_mut(), &scene, &limits);
                 let calls: Vec<String> = robot
                     .render()
                     .lines()
@@ -200,7 +220,7 @@ impl Session {
         match result {
             Ok(_) => Reply::say(calls.join("\n")),
             Err(mut e) => {
-                e.line = e.line.map(|l| l.saturating_sub(prefix_lines));
+                e.line = e.line.and_then(|l| snippet.user_line(l));
                 // A failed physical cell refuses further commands: start a fresh one.
                 let reset = if matches!(self.live_robot, Some(LiveRobot::Physics(_)))
                     && e.kind == stdlib::ErrorKind::Robot
@@ -214,4 +234,30 @@ impl Session {
             }
         }
     }
+}
+
+/// `:run`'s flags: `--fault F` (repeatable) and `--replan[=N]`, as `asmplan run` spells them.
+fn run_flags(rest: &str) -> Result<(Vec<sim::Fault>, Option<usize>), String> {
+    let mut faults = Vec::new();
+    let mut replan = None;
+    let mut words = rest.split_whitespace();
+    while let Some(w) = words.next() {
+        if let Some(f) = w
+            .strip_prefix("--fault=")
+            .or_else(|| (w == "--fault").then(|| words.next()).flatten())
+        {
+            faults.push(sim::Fault::parse(f).map_err(|e| e.to_string())?);
+        } else if w == "--replan" {
+            replan = Some(3);
+        } else if let Some(n) = w.strip_prefix("--replan=") {
+            replan = Some(n.parse::<usize>().map_err(|_| {
+                format!("--replan={n}: the number of replans must be a whole number")
+            })?);
+        } else {
+            return Err(format!(
+                "`{w}`: usage: :run [--fault F]… [--replan[=N]], e.g. :run --fault slip:right --replan"
+            ));
+        }
+    }
+    Ok((faults, replan))
 }

@@ -28,7 +28,7 @@ pub fn check_do_blocks(program: &Program) -> Vec<Diagnostic> {
             out.extend(check_block(program, action, body));
         }
     }
-    out.extend(crate::prelude::check_attr_ranges(program));
+    out.extend(crate::prelude::attr_range_warnings(program));
     out
 }
 
@@ -249,15 +249,16 @@ fn accepts(ty: ParamType, what: &str) -> bool {
     }
 }
 
+/// What a `do` block's author should pass: an object is named the two ways one is written.
 fn type_word(ty: ParamType) -> &'static str {
     match ty {
         ParamType::Object => "an object (a parameter or `object(\"name\")`)",
-        ParamType::Number => "a number",
-        ParamType::Int => "a whole number",
-        ParamType::Text => "a string",
-        ParamType::Map => "a map",
-        ParamType::Names => "an array of names",
-        ParamType::Any => "a value",
+        ParamType::Number
+        | ParamType::Int
+        | ParamType::Text
+        | ParamType::Map
+        | ParamType::Names
+        | ParamType::Any => ty.noun(),
     }
 }
 
