@@ -115,6 +115,7 @@ def main():
     args = ap.parse_args()
 
     rows = []
+    load0 = os.getloadavg()[0]
     totals = {"asmplan": 0, "lama": 0, "lmcut": 0}
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
@@ -137,7 +138,8 @@ def main():
         "# asmplan and Fast Downward on the IPC corpus",
         "",
         f"Measured {datetime.date.today().isoformat()} on {machine()}, by `tests/pddl/compare.py`"
-        f" (limit {args.limit} s wall clock per run, one run at a time).",
+        f" (limit {args.limit} s wall clock per run, one run at a time; load average {load0:.1f} at the start"
+        f" and {os.getloadavg()[0]:.1f} at the end on this shared machine: times are indicative).",
         "asmplan: `asmplan plan DOMAIN PROBLEM --timeout "
         f"{args.limit}` (release build, default engine `auto`: FF with the goal agenda and plan post-processing,"
         " then Graphplan between the bounds within a budget of work; `proof` is what the bounds show).",
