@@ -43,6 +43,20 @@ pub struct Domain {
     pub types: Vec<TypeDecl>,
     pub preds: Vec<PredDecl>,
     pub actions: Vec<ActionDecl>,
+    pub derives: Vec<DeriveDecl>,
+    pub span: Span,
+}
+
+/// `derive reach(r: robot, p: place) when distance(r.base, p.at) <= r.reach;`: the static
+/// predicate holds for every binding of the head's parameters for which some binding of the
+/// `for` parameters meets every condition.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DeriveDecl {
+    pub pred: Ident,
+    pub params: Vec<ParamDecl>,
+    /// `for a: tube, b: tube`: existentially bound.
+    pub extra: Vec<ParamDecl>,
+    pub conds: Vec<Expr>,
     pub span: Span,
 }
 
@@ -100,7 +114,38 @@ pub enum Cond {
         equal: bool,
         span: Span,
     },
+    /// Any other condition: a numeric or boolean expression over attributes.
+    Expr(Expr),
 }
+
+/// An expression as written (in a `pre` or a `derive`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExprKind {
+    Number(f64),
+    Name(Ident),
+    /// `[x, y]`.
+    List(Vec<Expr>),
+    /// `f(a, b)`: a built-in function, or a predicate written as a condition.
+    Call(Ident, Vec<Expr>),
+    /// `e.name`: an attribute of an object, or `.x`/`.y`/`.z` of a vector.
+    Field(Box<Expr>, Ident),
+    /// `e[n]`: a component of a vector.
+    Index(Box<Expr>, f64, Span),
+    Neg(Box<Expr>),
+    /// `not e` or `!e`.
+    Not(Box<Expr>),
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    /// `a OP b`, optionally `within tol`.
+    Compare(CmpOp, Box<Expr>, Box<Expr>, Option<Box<Expr>>),
+}
+
+pub use crate::model::{BinOp, CmpOp};
 
 /// `p(a, b)` or `!p(a, b)`.
 #[derive(Clone, Debug, PartialEq)]

@@ -3,7 +3,9 @@
 //! every mistake it finds (E02xx) and the suspicious-but-legal (W02xx), and suggests the
 //! likely intended name for every unknown one. It knows nothing of planning or Rhai.
 
+mod derive;
 mod domain;
+mod expr;
 mod problem;
 
 use std::collections::{BTreeSet, HashMap};

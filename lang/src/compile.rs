@@ -207,6 +207,20 @@ fn syntax_diagnostic(file: FileId, text: &str, error: &parser::ParseError<'_, '_
     let mut expected: Vec<String> = error.expected().map(|p| pattern_text(p)).collect();
     expected.sort();
     expected.dedup();
+    // After an operand every operator could follow: one word says so.
+    const OPERATORS: [&str; 15] = [
+        "`!=`", "`*`", "`+`", "`-`", "`.`", "`/`", "`<=`", "`<`", "`==`", "`>=`", "`>`", "`[`",
+        "`and`", "`or`", "`within`",
+    ];
+    if expected
+        .iter()
+        .filter(|e| OPERATORS.contains(&e.as_str()))
+        .count()
+        > 3
+    {
+        expected.retain(|e| !OPERATORS.contains(&e.as_str()));
+        expected.push("an operator".to_string());
+    }
     let wanted = match expected.len() {
         0 => "something else".to_string(),
         1 => expected.join(""),

@@ -30,10 +30,11 @@ pub enum Keyword {
     Objects,
     Init,
     Goal,
+    Derive,
 }
 
 impl Keyword {
-    pub const ALL: [Keyword; 13] = [
+    pub const ALL: [Keyword; 14] = [
         Keyword::Use,
         Keyword::Domain,
         Keyword::Type,
@@ -47,6 +48,7 @@ impl Keyword {
         Keyword::Objects,
         Keyword::Init,
         Keyword::Goal,
+        Keyword::Derive,
     ];
 
     pub fn as_str(self) -> &'static str {
@@ -64,6 +66,7 @@ impl Keyword {
             Keyword::Objects => "objects",
             Keyword::Init => "init",
             Keyword::Goal => "goal",
+            Keyword::Derive => "derive",
         }
     }
 
@@ -93,6 +96,15 @@ pub enum Token<'src> {
     Bang,
     NotEq,
     EqEq,
+    Plus,
+    Minus,
+    Star,
+    Slash,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Dot,
 }
 
 impl fmt::Display for Token<'_> {
@@ -115,6 +127,15 @@ impl fmt::Display for Token<'_> {
             Token::Bang => write!(f, "`!`"),
             Token::NotEq => write!(f, "`!=`"),
             Token::EqEq => write!(f, "`==`"),
+            Token::Plus => write!(f, "`+`"),
+            Token::Minus => write!(f, "`-`"),
+            Token::Star => write!(f, "`*`"),
+            Token::Slash => write!(f, "`/`"),
+            Token::Lt => write!(f, "`<`"),
+            Token::Le => write!(f, "`<=`"),
+            Token::Gt => write!(f, "`>`"),
+            Token::Ge => write!(f, "`>=`"),
+            Token::Dot => write!(f, "`.`"),
         }
     }
 }
@@ -213,7 +234,16 @@ fn bracket(token: Token<'_>) -> Option<(u8, bool)> {
         | Token::PathSep
         | Token::Bang
         | Token::NotEq
-        | Token::EqEq => None,
+        | Token::EqEq
+        | Token::Plus
+        | Token::Minus
+        | Token::Star
+        | Token::Slash
+        | Token::Lt
+        | Token::Le
+        | Token::Gt
+        | Token::Ge
+        | Token::Dot => None,
     }
 }
 
@@ -348,6 +378,22 @@ impl<'src> Lexer<'src> {
                     self.push(Token::EqEq, start);
                 }
                 b'0'..=b'9' | b'.' | b'-' | b'+' if self.number_ahead() => self.number(),
+                b'+' => self.single(Token::Plus),
+                b'-' => self.single(Token::Minus),
+                b'*' => self.single(Token::Star),
+                b'/' => self.single(Token::Slash),
+                b'.' => self.single(Token::Dot),
+                b'<' | b'>' => {
+                    let eq = self.peek_at(1) == Some(b'=');
+                    let token = match (byte, eq) {
+                        (b'<', false) => Token::Lt,
+                        (b'<', true) => Token::Le,
+                        (_, false) => Token::Gt,
+                        (_, true) => Token::Ge,
+                    };
+                    self.pos += if eq { 2 } else { 1 };
+                    self.push(token, start);
+                }
                 _ => self.word_or_unknown(start),
             }
         }
@@ -662,12 +708,24 @@ impl<'src> Lexer<'src> {
     fn number_ahead(&self) -> bool {
         let mut i = self.pos;
         if matches!(self.bytes.get(i), Some(b'-' | b'+')) {
+            // After an operand, `-1` is a subtraction (`x-1`), not a negative number.
+            if self.after_operand() {
+                return false;
+            }
             i += 1;
         }
         if self.bytes.get(i) == Some(&b'.') {
             i += 1;
         }
         matches!(self.bytes.get(i), Some(b'0'..=b'9'))
+    }
+
+    /// Whether the last token ends an operand (a name, a number, `)` or `]`).
+    fn after_operand(&self) -> bool {
+        matches!(
+            self.tokens.last().map(|(t, _)| t),
+            Some(Token::Ident(_) | Token::Number(_) | Token::RParen | Token::RBracket)
+        )
     }
 
     fn number(&mut self) {
@@ -723,7 +781,7 @@ impl<'src> Lexer<'src> {
             while let Some(next) = self.current_char() {
                 if next.is_whitespace()
                     || is_ident_start(next)
-                    || "{}()[];,:!=/.-+0123456789".contains(next)
+                    || "{}()[];,:!=/.-+*<>0123456789".contains(next)
                 {
                     break;
                 }

@@ -8,6 +8,7 @@ mod ast;
 mod check;
 pub mod compile;
 pub mod diagnostic;
+pub mod eval;
 mod lexer;
 pub mod model;
 mod parser;

@@ -34,6 +34,10 @@ id!(
     /// Index into `Problem::objects` (PDDL domain constants are objects too).
     ObjectId
 );
+id!(
+    /// Index into `Domain::attrs`: an attribute name that an expression reads.
+    AttrId
+);
 
 /// A checked domain and problem, ready for grounding.
 #[derive(Clone, Debug)]
@@ -50,6 +54,10 @@ pub struct Domain {
     pub types: Vec<Type>,
     pub preds: Vec<Predicate>,
     pub actions: Vec<Action>,
+    /// `derive` rules: static predicates computed from attributes at grounding.
+    pub rules: Vec<Rule>,
+    /// The attribute names expressions read (`Expr::Attr` indexes this).
+    pub attrs: Vec<String>,
 }
 
 #[derive(Clone, Debug)]
@@ -128,8 +136,158 @@ pub struct Action {
     /// Parameters marked `uses`: exclusive resources.
     pub uses: Vec<u32>,
     pub pre: Vec<Condition>,
+    /// Numeric conditions of `pre` (static: attributes never change), resolved at grounding.
+    pub num_pre: Vec<NumCond>,
     pub eff: Vec<Literal>,
     pub body: Option<DoBlock>,
+}
+
+/// A numeric (or boolean) condition over the attributes of parameters and constants.
+#[derive(Clone, Debug)]
+pub struct NumCond {
+    pub expr: Expr,
+    pub span: Span,
+}
+
+/// `derive p(x: T, …) for y: U, … when c1, c2, …;`: `p(x, …)` holds when some binding of the
+/// `for` parameters meets every condition. `params[..head]` are the head's, in order.
+#[derive(Clone, Debug)]
+pub struct Rule {
+    pub pred: PredId,
+    pub params: Vec<Param>,
+    pub head: usize,
+    pub conds: Vec<NumCond>,
+    pub span: Span,
+}
+
+/// A checked expression. Units are the attributes' own: millimetres and degrees.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    Number(f64),
+    /// `[a, b]` (two or three numbers).
+    List(Vec<Expr>),
+    /// An attribute of a parameter's (or a constant's) object.
+    Attr(Term, AttrId),
+    /// A component of a vector (`.x` is `[0]`).
+    Index(Box<Expr>, usize),
+    Neg(Box<Expr>),
+    Not(Box<Expr>),
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    /// `a op b`, with `within tol` when given: `==` holds when |a − b| ≤ tol, `<` when
+    /// a < b + tol, and so on.
+    Compare(CmpOp, Box<Expr>, Box<Expr>, Option<Box<Expr>>),
+    Call(Func, Vec<Expr>),
+    /// `a == b` / `a != b` between objects inside a larger expression (`equal`).
+    Same(Term, Term, bool),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    And,
+    Or,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CmpOp {
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Eq,
+    Ne,
+}
+
+impl BinOp {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            BinOp::Add => "+",
+            BinOp::Sub => "-",
+            BinOp::Mul => "*",
+            BinOp::Div => "/",
+            BinOp::And => "and",
+            BinOp::Or => "or",
+        }
+    }
+}
+
+impl CmpOp {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            CmpOp::Lt => "<",
+            CmpOp::Le => "<=",
+            CmpOp::Gt => ">",
+            CmpOp::Ge => ">=",
+            CmpOp::Eq => "==",
+            CmpOp::Ne => "!=",
+        }
+    }
+}
+
+/// The built-in functions of expressions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Func {
+    /// `distance(p, q)`: Euclidean distance of two points, mm.
+    Distance,
+    /// `norm(v)`: length of a vector.
+    Norm,
+    Abs,
+    /// `min(a, b, …)`, `max(a, b, …)`: two or more numbers.
+    Min,
+    Max,
+    Sqrt,
+    /// `angle_diff(a, b)`: the difference of two directions in degrees, modulo 360, in 0..=180.
+    AngleDiff,
+    /// `dir(deg)`: the unit vector `[cos, sin]` of a direction in degrees.
+    Dir,
+    /// `dot(v, w)`.
+    Dot,
+    /// `cross(v, w)`: of two 2-vectors, the scalar `v.x·w.y − v.y·w.x`.
+    Cross,
+    /// `sin(deg)`, `cos(deg)`: of an angle in degrees.
+    Sin,
+    Cos,
+}
+
+impl Func {
+    pub const ALL: [Func; 12] = [
+        Func::Distance,
+        Func::Norm,
+        Func::Abs,
+        Func::Min,
+        Func::Max,
+        Func::Sqrt,
+        Func::AngleDiff,
+        Func::Dir,
+        Func::Dot,
+        Func::Cross,
+        Func::Sin,
+        Func::Cos,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Func::Distance => "distance",
+            Func::Norm => "norm",
+            Func::Abs => "abs",
+            Func::Min => "min",
+            Func::Max => "max",
+            Func::Sqrt => "sqrt",
+            Func::AngleDiff => "angle_diff",
+            Func::Dir => "dir",
+            Func::Dot => "dot",
+            Func::Cross => "cross",
+            Func::Sin => "sin",
+            Func::Cos => "cos",
+        }
+    }
+
+    pub fn named(name: &str) -> Option<Func> {
+        Func::ALL.into_iter().find(|f| f.name() == name)
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -193,6 +351,18 @@ impl Domain {
             .iter()
             .position(|p| p.name == name)
             .map(|i| PredId(i as u32))
+    }
+
+    pub fn attr_named(&self, name: &str) -> Option<AttrId> {
+        self.attrs
+            .iter()
+            .position(|a| a == name)
+            .map(|i| AttrId(i as u32))
+    }
+
+    /// Predicates some `derive` rule computes.
+    pub fn derived(&self, pred: PredId) -> bool {
+        self.rules.iter().any(|r| r.pred == pred)
     }
 
     pub fn action_named(&self, name: &str) -> Option<ActionId> {

@@ -11,8 +11,8 @@ use chumsky::input::ValueInput;
 use chumsky::prelude::*;
 
 use crate::ast::{
-    ActionDecl, Attr, AttrValue, Cond, DoBody, Domain, File, Ident, Item, Lit, ObjectDecl,
-    ParamDecl, Path, PredDecl, Problem, TypeDecl,
+    ActionDecl, Attr, AttrValue, BinOp, CmpOp, Cond, DeriveDecl, DoBody, Domain, Expr, ExprKind,
+    File, Ident, Item, Lit, ObjectDecl, ParamDecl, Path, PredDecl, Problem, TypeDecl,
 };
 use crate::lexer::{Keyword, Token};
 use crate::span::{FileId, Span};
@@ -61,6 +61,76 @@ enum Decl {
     Types(Vec<TypeDecl>),
     Pred(PredDecl),
     Action(ActionDecl),
+    Derive(DeriveDecl),
+}
+
+/// How many operands one chain of `+`, `and`, … (or prefixes, or postfixes) may have: the
+/// tree stays shallow, so checking and evaluating it never nears the stack's end.
+const MAX_CHAIN: usize = 64;
+
+/// A postfix of an operand: `.name` or `[n]`.
+enum Postfix {
+    Field(Ident),
+    Index(f64, Span),
+}
+
+/// `l op r`, spanning both.
+fn bin(l: Expr, (op, r): (BinOp, Expr)) -> Expr {
+    Expr {
+        span: l.span.to(r.span),
+        kind: ExprKind::Binary(op, Box::new(l), Box::new(r)),
+    }
+}
+
+/// A condition as the checker sees it: an atom (`p(a)`, `!p(a)`), a comparison of two
+/// parameters (`a != b`), or any other expression.
+#[allow(clippy::wildcard_enum_match_arm)] // every other form is an expression
+fn to_cond(e: Expr) -> Cond {
+    fn names(args: &[Expr]) -> Option<Vec<Ident>> {
+        args.iter()
+            .map(|a| match &a.kind {
+                ExprKind::Name(i) => Some(i.clone()),
+                _ => None,
+            })
+            .collect()
+    }
+    let span = e.span;
+    match &e.kind {
+        ExprKind::Call(pred, args) => {
+            if let Some(args) = names(args) {
+                return Cond::Lit(Lit {
+                    positive: true,
+                    pred: pred.clone(),
+                    args,
+                    span,
+                });
+            }
+        }
+        ExprKind::Not(inner) => {
+            if let ExprKind::Call(pred, args) = &inner.kind
+                && let Some(args) = names(args)
+            {
+                return Cond::Lit(Lit {
+                    positive: false,
+                    pred: pred.clone(),
+                    args,
+                    span,
+                });
+            }
+        }
+        ExprKind::Compare(op @ (CmpOp::Eq | CmpOp::Ne), a, b, None) => {
+            if let (ExprKind::Name(a), ExprKind::Name(b)) = (&a.kind, &b.kind) {
+                return Cond::Cmp {
+                    a: a.clone(),
+                    b: b.clone(),
+                    equal: *op == CmpOp::Eq,
+                    span,
+                };
+            }
+        }
+        _ => {}
+    }
+    Cond::Expr(e)
 }
 
 enum Clause {
@@ -230,32 +300,225 @@ where
             ty,
             span: span(e.span()),
         });
-    let cond = lit
-        .clone()
-        .map(Cond::Lit)
-        .or(ident
+    // Expressions, loosest first: `or`, `and`, `not`, comparisons (optionally `within`),
+    // `+ -`, `* /`, prefix `-` and `!`, postfix `.name` and `[n]`.
+    let number = select! { Token::Number(n) => n }.labelled("a number");
+    let word = |w: &'static str| just(Token::Ident(w));
+    let expr = recursive(|expr| {
+        let args = expr
             .clone()
-            .then(just(Token::NotEq).to(false).or(just(Token::EqEq).to(true)))
-            .then(ident.clone())
-            .map_with(move |((a, equal), b), e| Cond::Cmp {
-                a,
-                b,
-                equal,
+            .separated_by(just(Token::Comma))
+            .allow_trailing()
+            .collect::<Vec<_>>();
+        let call = ident
+            .clone()
+            .then(
+                args.clone()
+                    .delimited_by(just(Token::LParen), just(Token::RParen)),
+            )
+            .map_with(move |(name, args), e| Expr {
+                kind: ExprKind::Call(name, args),
                 span: span(e.span()),
-            }))
-        .labelled("a condition");
+            });
+        let operand = choice((
+            number.map_with(move |n, e| Expr {
+                kind: ExprKind::Number(n),
+                span: span(e.span()),
+            }),
+            call,
+            ident.clone().map(|i| Expr {
+                span: i.span,
+                kind: ExprKind::Name(i),
+            }),
+            args.delimited_by(just(Token::LBracket), just(Token::RBracket))
+                .map_with(move |items, e| Expr {
+                    kind: ExprKind::List(items),
+                    span: span(e.span()),
+                }),
+            expr.clone()
+                .delimited_by(just(Token::LParen), just(Token::RParen))
+                .map_with(move |inner: Expr, e| Expr {
+                    kind: inner.kind,
+                    span: span(e.span()),
+                }),
+        ))
+        .labelled("an expression")
+        .boxed();
+        let postfix = choice((
+            just(Token::Dot)
+                .ignore_then(ident.clone())
+                .map(Postfix::Field),
+            number
+                .delimited_by(just(Token::LBracket), just(Token::RBracket))
+                .map_with(move |n, e| Postfix::Index(n, span(e.span()))),
+        ));
+        let postfixed = operand
+            .foldl(
+                postfix.repeated().at_most(MAX_CHAIN),
+                |e: Expr, p| match p {
+                    Postfix::Field(name) => Expr {
+                        span: e.span.to(name.span),
+                        kind: ExprKind::Field(Box::new(e), name),
+                    },
+                    Postfix::Index(n, at) => Expr {
+                        span: e.span.to(at),
+                        kind: ExprKind::Index(Box::new(e), n, at),
+                    },
+                },
+            )
+            .boxed();
+        let prefix = just(Token::Minus)
+            .to(false)
+            .or(just(Token::Bang).to(true))
+            .map_with(move |not, e| (not, span(e.span())));
+        let unary = prefix
+            .repeated()
+            .at_most(8)
+            .foldr(postfixed, |(not, at): (bool, Span), e: Expr| Expr {
+                span: at.to(e.span),
+                kind: if not {
+                    ExprKind::Not(Box::new(e))
+                } else {
+                    ExprKind::Neg(Box::new(e))
+                },
+            })
+            .boxed();
+        let product = unary
+            .clone()
+            .foldl(
+                just(Token::Star)
+                    .to(BinOp::Mul)
+                    .or(just(Token::Slash).to(BinOp::Div))
+                    .then(unary)
+                    .repeated()
+                    .at_most(MAX_CHAIN),
+                bin,
+            )
+            .boxed();
+        let sum = product
+            .clone()
+            .foldl(
+                just(Token::Plus)
+                    .to(BinOp::Add)
+                    .or(just(Token::Minus).to(BinOp::Sub))
+                    .then(product)
+                    .repeated()
+                    .at_most(MAX_CHAIN),
+                bin,
+            )
+            .boxed();
+        let cmp_op = choice((
+            just(Token::Le).to(CmpOp::Le),
+            just(Token::Ge).to(CmpOp::Ge),
+            just(Token::Lt).to(CmpOp::Lt),
+            just(Token::Gt).to(CmpOp::Gt),
+            just(Token::EqEq).to(CmpOp::Eq),
+            just(Token::NotEq).to(CmpOp::Ne),
+        ));
+        let compare = sum
+            .clone()
+            .then(
+                cmp_op
+                    .then(sum.clone())
+                    .then(word("within").ignore_then(sum).or_not())
+                    .or_not(),
+            )
+            .map(|(l, rest)| match rest {
+                None => l,
+                Some(((op, r), tol)) => Expr {
+                    span: l.span.to(tol.as_ref().map_or(r.span, |t| t.span)),
+                    kind: ExprKind::Compare(op, Box::new(l), Box::new(r), tol.map(Box::new)),
+                },
+            })
+            .boxed();
+        let negation = word("not")
+            .map_with(move |_, e| span(e.span()))
+            .repeated()
+            .at_most(8)
+            .foldr(compare, |at: Span, e: Expr| Expr {
+                span: at.to(e.span),
+                kind: ExprKind::Not(Box::new(e)),
+            })
+            .boxed();
+        let conj = negation
+            .clone()
+            .foldl(
+                word("and")
+                    .to(BinOp::And)
+                    .then(negation)
+                    .repeated()
+                    .at_most(MAX_CHAIN),
+                bin,
+            )
+            .boxed();
+        conj.clone()
+            .foldl(
+                word("or")
+                    .to(BinOp::Or)
+                    .then(conj)
+                    .repeated()
+                    .at_most(MAX_CHAIN),
+                bin,
+            )
+            .boxed()
+    })
+    .boxed();
+    let cond = expr.clone().map(to_cond).labelled("a condition").boxed();
+    let cond_list = cond
+        .clone()
+        .separated_by(just(Token::Comma))
+        .at_least(1)
+        .allow_trailing()
+        .collect::<Vec<_>>();
+    let param_list = param
+        .clone()
+        .separated_by(just(Token::Comma))
+        .allow_trailing()
+        .collect::<Vec<_>>();
+    let derive = kw(Keyword::Derive)
+        .ignore_then(ident.clone())
+        .then(
+            param_list
+                .clone()
+                .delimited_by(just(Token::LParen), just(Token::RParen)),
+        )
+        .then(
+            word("for")
+                .ignore_then(
+                    param
+                        .clone()
+                        .separated_by(just(Token::Comma))
+                        .at_least(1)
+                        .collect::<Vec<_>>(),
+                )
+                .or_not(),
+        )
+        .then_ignore(word("when").labelled("`when`"))
+        .then(
+            expr.clone()
+                .separated_by(just(Token::Comma))
+                .at_least(1)
+                .allow_trailing()
+                .collect::<Vec<_>>(),
+        )
+        .then_ignore(semi.clone())
+        .map_with(move |(((pred, params), extra), conds), e| {
+            Decl::Derive(DeriveDecl {
+                pred,
+                params,
+                extra: extra.unwrap_or_default(),
+                conds,
+                span: span(e.span()),
+            })
+        })
+        .boxed();
     let clause = choice((
         kw(Keyword::Uses)
             .ignore_then(ident_list.clone())
             .then_ignore(semi.clone())
             .map(Clause::Uses),
         kw(Keyword::Pre)
-            .ignore_then(
-                cond.separated_by(just(Token::Comma))
-                    .at_least(1)
-                    .allow_trailing()
-                    .collect::<Vec<_>>(),
-            )
+            .ignore_then(cond_list.clone())
             .then_ignore(semi.clone())
             .map(Clause::Pre),
         kw(Keyword::Eff)
@@ -294,18 +557,13 @@ where
             Token::Kw(Keyword::Action),
             Token::Kw(Keyword::Pred),
             Token::Kw(Keyword::Type),
+            Token::Kw(Keyword::Derive),
         ])
         .map(Node::Skipped),
     ));
     let action = kw(Keyword::Action)
         .ignore_then(ident.clone())
-        .then(
-            param
-                .separated_by(just(Token::Comma))
-                .allow_trailing()
-                .collect::<Vec<_>>()
-                .delimited_by(just(Token::LParen), just(Token::RParen)),
-        )
+        .then(param_list.delimited_by(just(Token::LParen), just(Token::RParen)))
         .then(
             clause
                 .repeated()
@@ -338,15 +596,17 @@ where
     let decl = choice((
         types.map(|d| (d, Vec::new())),
         pred.map(|d| (d, Vec::new())),
+        derive.map(|d| (d, Vec::new())),
         action,
     ))
-    .labelled("a declaration (`type`, `pred` or `action`)")
+    .labelled("a declaration (`type`, `pred`, `derive` or `action`)")
     .map(|(decl, skipped)| (Some(decl), skipped))
     .recover_with(via_parser(
         skip_statement(vec![
             Token::Kw(Keyword::Type),
             Token::Kw(Keyword::Pred),
             Token::Kw(Keyword::Action),
+            Token::Kw(Keyword::Derive),
         ])
         .map(|s| (None, vec![s])),
     ));
@@ -363,6 +623,7 @@ where
                 types: Vec::new(),
                 preds: Vec::new(),
                 actions: Vec::new(),
+                derives: Vec::new(),
                 span: span(e.span()),
             };
             let mut skipped = Vec::new();
@@ -372,6 +633,7 @@ where
                     Some(Decl::Types(t)) => domain.types.extend(t),
                     Some(Decl::Pred(p)) => domain.preds.push(p),
                     Some(Decl::Action(a)) => domain.actions.push(a),
+                    Some(Decl::Derive(d)) => domain.derives.push(d),
                     None => {}
                 }
             }
@@ -379,7 +641,6 @@ where
         });
 
     // Problem sections.
-    let number = select! { Token::Number(n) => n }.labelled("a number");
     let value = number
         .map(AttrValue::Number)
         .or(number

@@ -24,6 +24,10 @@ pub(crate) struct CheckedDomain {
     /// `object` (cycles already cut): `sub` is below `sup` iff its interval nests in `sup`'s.
     /// Linear to build, constant to ask, however deep the hierarchy.
     intervals: Vec<(u32, u32)>,
+    /// Numeric conditions of `pre` (action index, expression), checked with the problem.
+    pub pending_pre: Vec<(usize, ast::Expr)>,
+    /// `derive` rules whose heads checked, their conditions checked with the problem.
+    pub pending_rules: Vec<super::derive::PendingRule>,
 }
 
 impl CheckedDomain {
@@ -210,12 +214,16 @@ pub(crate) fn check_domain(ctx: &mut Ctx<'_>, d: &ast::Domain, warn: bool) -> Ch
             }],
             preds: Vec::new(),
             actions: Vec::new(),
+            rules: Vec::new(),
+            attrs: Vec::new(),
         },
         type_index: HashMap::from([("object".to_string(), TypeId(0))]),
         pred_index: HashMap::new(),
         pred_used: Vec::new(),
         param_types: Vec::new(),
         intervals: Vec::new(),
+        pending_pre: Vec::new(),
+        pending_rules: Vec::new(),
     };
     declare_types(ctx, &mut checked, d);
     checked.compute_intervals();
@@ -238,6 +246,10 @@ pub(crate) fn check_domain(ctx: &mut Ctx<'_>, d: &ast::Domain, warn: bool) -> Ch
         let model_action = check_action(ctx, &mut checked, action, warn);
         checked.model.actions.push(model_action);
     }
+    for derive in &d.derives {
+        super::derive::check_derive(ctx, &mut checked, derive);
+    }
+    super::derive::check_static(ctx, &checked);
     checked
 }
 
@@ -471,6 +483,16 @@ fn check_action(
                     });
                 }
             }
+            ast::Cond::Expr(e) => {
+                // Checked with the problem, which gives the attributes their shapes.
+                let mut names = Vec::new();
+                super::expr::names(e, &mut names);
+                for name in &names {
+                    scope.position(name);
+                }
+                let index = checked.model.actions.len();
+                checked.pending_pre.push((index, e.clone()));
+            }
         }
     }
     let mut eff = Vec::new();
@@ -522,6 +544,7 @@ fn check_action(
         params,
         uses,
         pre,
+        num_pre: Vec::new(),
         eff,
         body,
     }

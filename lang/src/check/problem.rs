@@ -51,6 +51,8 @@ pub(crate) fn check_problem(
         }
     }
     warn_untouchable_objects(ctx, checked, &objects);
+    super::derive::finish(ctx, checked, &objects, attrs);
+    super::derive::warn_missing_attrs(ctx, &checked.model, &objects);
 
     let scope = Ground {
         objects: &objects,
@@ -72,6 +74,7 @@ pub(crate) fn check_problem(
             init.push(atom);
         }
     }
+    super::derive::warn_contradicted(ctx, &checked.model, &objects, &init);
     let mut goal = Vec::new();
     let mut seen_goal: HashMap<(bool, PredId, Vec<ObjectId>), Span> = HashMap::new();
     for lit in &p.goal {

@@ -226,6 +226,7 @@ impl Reader {
         };
         let errors_before = self.diags.iter().filter(|d| d.is_error()).count();
         let mut action = Action {
+            num_pre: Vec::new(),
             name: name.clone(),
             name_span,
             span: s.span(),

@@ -70,6 +70,8 @@ impl Reader {
         Reader {
             diags: Vec::new(),
             domain: Domain {
+                rules: Vec::new(),
+                attrs: Vec::new(),
                 name: String::new(),
                 span: domain_span,
                 types: vec![Type {
