@@ -44,6 +44,8 @@ pub enum Command {
     Validate(ValidateArgs),
     /// An interactive session: load a cell, plan, step, lower, run.
     Repl(ReplArgs),
+    /// Explain a diagnostic code (`asmplan explain E0212`), or print the whole index with `--all`.
+    Explain(ExplainArgs),
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
     Completions(CompletionsArgs),
     /// Print the manual page (roff) on standard output.
@@ -215,6 +217,19 @@ pub struct ValidateArgs {
 pub struct ReplArgs {
     /// A `.asm` file to load first.
     pub file: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct ExplainArgs {
+    /// A diagnostic code such as `E0212` or `W0230` (as printed in brackets by every command).
+    #[arg(required_unless_present = "all", conflicts_with = "all")]
+    pub code: Option<String>,
+    /// Print every code, as the Markdown of docs/diagnostics.md.
+    #[arg(long)]
+    pub all: bool,
+    /// Print the entry (or every entry) as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args, Debug)]

@@ -50,6 +50,7 @@ fn main() -> ExitCode {
         cli::Command::Export(args) => commands::export::run(&args, color),
         cli::Command::Validate(args) => commands::validate::run(&args, color),
         cli::Command::Repl(args) => commands::repl::run(&args, color),
+        cli::Command::Explain(args) => commands::explain::run(&args),
         cli::Command::Completions(args) => commands::completions::completions(&args),
         cli::Command::Man => commands::completions::man(),
         cli::Command::Serve(args) => serve::run(&args),

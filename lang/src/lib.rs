@@ -6,6 +6,7 @@
 
 mod ast;
 mod check;
+pub mod codes;
 pub mod compile;
 pub mod diagnostic;
 pub mod eval;

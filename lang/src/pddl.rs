@@ -24,61 +24,6 @@ use crate::span::{FileId, Span};
 use reader::Reader;
 use sexp::Sexp;
 
-/// Every diagnostic code of the PDDL reader, its severity and meaning (for `docs/diagnostics.md`).
-pub const CODES: &[(&str, &str)] = &[
-    ("E0401", "a character that PDDL names cannot contain"),
-    (
-        "E0402",
-        "a `(` that is never closed (reading resumes at the next section)",
-    ),
-    (
-        "E0403",
-        "a `)` with nothing to close (a run of them is one error covering the run)",
-    ),
-    (
-        "E0404",
-        "a form that is not where PDDL expects it (expected …, found …)",
-    ),
-    (
-        "E0405",
-        "a construct or requirement asmplan does not read, named at its place",
-    ),
-    ("E0406", "an unknown requirement"),
-    ("E0407", "an unknown type"),
-    ("E0408", "an unknown predicate"),
-    ("E0409", "a wrong number of arguments"),
-    (
-        "E0410",
-        "an unknown variable, or a variable where an object is needed",
-    ),
-    ("E0411", "an unknown object or constant"),
-    ("E0412", "a name defined twice"),
-    ("E0413", "an argument whose type does not fit the predicate"),
-    (
-        "E0414",
-        "a file without the domain or problem it should hold",
-    ),
-    ("E0415", "a type that is its own ancestor"),
-    (
-        "W0401",
-        "a requirement that is not supported: each of its constructs is an error where it appears",
-    ),
-    (
-        "W0402",
-        "action costs ignored: plans are found as if every action cost the same",
-    ),
-    (
-        "W0403",
-        "the problem names another domain than the one read",
-    ),
-    ("W0404", "a feature used without its requirement declared"),
-    ("W0405", "`:metric` ignored"),
-    (
-        "W0406",
-        "a form that is ignored (a duplicate object, `:length`, an unknown `asmplan:` comment, …)",
-    ),
-];
-
 /// Read a PDDL domain and problem (they may be one file) into a checked program.
 /// The program is `None` when any diagnostic is an error.
 pub fn read(db: &SourceDb, domain: FileId, problem: FileId) -> (Option<Program>, Vec<Diagnostic>) {

@@ -549,17 +549,10 @@ fn the_written_text_of_a_small_typed_domain() {
 
 // ---------------------------------------------------------------- the diagnostics index
 
+/// The PDDL section of the registry (`lang::codes::PDDL`, from which docs/diagnostics.md is
+/// generated) names exactly the codes the reader emits.
 #[test]
-fn every_code_is_listed_in_the_index_and_used() {
-    let docs = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/diagnostics.md"),
-    )
-    .expect("docs/diagnostics.md");
-    let section = docs
-        .split("## PDDL (E04xx, W04xx)")
-        .nth(1)
-        .and_then(|s| s.split("\n## ").next())
-        .expect("the PDDL section");
+fn every_registered_pddl_code_is_emitted_and_only_those() {
     let mut sources =
         std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/pddl.rs"))
             .expect("src/pddl.rs");
@@ -567,24 +560,24 @@ fn every_code_is_listed_in_the_index_and_used() {
     for e in std::fs::read_dir(&src).expect("src/pddl") {
         sources.push_str(&std::fs::read_to_string(e.expect("entry").path()).expect("source"));
     }
-    for (code, meaning) in pddl::CODES {
-        let severity = if code.starts_with('E') {
-            "error"
-        } else {
-            "warning"
-        };
-        let line = format!("- `{code}` {severity}: {meaning}.");
-        assert!(section.contains(&line), "docs/diagnostics.md lacks: {line}");
+    for code in lang::codes::PDDL.codes {
         assert!(
-            sources.contains(&format!("\"{code}\"")),
-            "{code} is never emitted"
+            sources.contains(&format!("\"{}\"", code.code)),
+            "{} is never emitted",
+            code.code
+        );
+        assert!(code.code.starts_with("E04") || code.code.starts_with("W04"));
+    }
+    for (at, _) in sources
+        .match_indices("\"E04")
+        .chain(sources.match_indices("\"W04"))
+    {
+        let code = &sources[at + 1..at + 6];
+        assert!(
+            lang::codes::PDDL.codes.iter().any(|c| c.code == code),
+            "{code} is emitted but not registered in lang::codes::PDDL"
         );
     }
-    assert_eq!(
-        section.matches("- `").count(),
-        pddl::CODES.len(),
-        "one line per code, no more"
-    );
 }
 
 #[test]

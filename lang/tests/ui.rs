@@ -220,46 +220,20 @@ fn example(path: &Path) -> Result<(), Failed> {
     Ok(())
 }
 
-/// The diagnostic codes the front end (not the PDDL reader) can emit, from its sources.
-fn codes_in_sources(dir: &Path, codes: &mut Vec<String>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for path in entries.filter_map(|e| e.ok().map(|e| e.path())) {
-        let name = path
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        if name.starts_with("pddl") {
-            continue;
-        }
-        if path.is_dir() {
-            codes_in_sources(&path, codes);
-            continue;
-        }
-        let text = std::fs::read_to_string(&path).unwrap_or_default();
-        for (at, _) in text.match_indices('"') {
-            let code = text.get(at + 1..at + 6).unwrap_or("");
-            let closed = text.get(at + 6..at + 7) == Some("\"");
-            let shaped = code.len() == 5
-                && (code.starts_with("E0") || code.starts_with("W0"))
-                && code[1..].chars().all(|c| c.is_ascii_digit());
-            if closed && shaped && !codes.iter().any(|c| c == code) {
-                codes.push(code.to_string());
-            }
-        }
-    }
-}
-
 fn codes_covered(root: &Path) -> Result<(), Failed> {
-    let mut codes = Vec::new();
-    codes_in_sources(&root.join("src"), &mut codes);
-    codes.sort();
+    // The front end's codes (not the PDDL reader's, tested in tests/pddl.rs), from its registry;
+    // the registry itself is checked against the sources by the workspace's tidy test.
+    let codes: Vec<&str> = [lang::codes::SYNTAX, lang::codes::CHECKING]
+        .iter()
+        .flat_map(|s| s.codes.iter().map(|c| c.code))
+        .collect();
     if codes.len() < 30 {
-        return Err(format!("found only {} codes in lang/src: {codes:?}", codes.len()).into());
+        return Err(format!(
+            "found only {} codes in the registry: {codes:?}",
+            codes.len()
+        )
+        .into());
     }
-    let docs =
-        std::fs::read_to_string(root.join("../docs/diagnostics.md")).map_err(|e| e.to_string())?;
     let mut rendered = String::new();
     for kind in ["ok", "err"] {
         for path in asm_files(&root.join("tests/ui").join(kind)) {
@@ -268,9 +242,6 @@ fn codes_covered(root: &Path) -> Result<(), Failed> {
     }
     let mut missing = Vec::new();
     for code in &codes {
-        if !docs.contains(&format!("- `{code}`")) {
-            missing.push(format!("{code}: no line in docs/diagnostics.md"));
-        }
         if !rendered.contains(&format!("[{code}]")) {
             missing.push(format!("{code}: no fixture shows it"));
         }

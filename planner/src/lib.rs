@@ -9,6 +9,7 @@ mod agenda;
 mod bfs;
 mod bits;
 mod budget;
+pub mod codes;
 mod explain;
 mod ff;
 pub(crate) mod fxhash;

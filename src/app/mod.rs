@@ -5,6 +5,7 @@
 //! The CLI (`commands`), the REPL (`repl`) and the web server (`serve`) all go through it.
 
 pub mod check;
+pub mod codes;
 pub mod exec;
 pub mod export;
 pub mod failure;

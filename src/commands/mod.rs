@@ -5,6 +5,7 @@
 pub mod check;
 pub mod completions;
 pub mod exec;
+pub mod explain;
 pub mod export;
 pub mod lower;
 pub mod plan;

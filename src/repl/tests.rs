@@ -80,7 +80,7 @@ fn typos_get_diagnostics_pointing_into_the_line() {
     );
     let r = s.eval_line(":assert inn(bottom, tray)");
     assert!(
-        r.text.contains("unknown predicate") && r.text.contains("`in`"),
+        r.text.contains("E0702") && r.text.contains("unknown predicate") && r.text.contains("`in`"),
         "{}",
         r.text
     );
@@ -90,6 +90,18 @@ fn typos_get_diagnostics_pointing_into_the_line() {
     assert!(
         r.text.contains("E0705") && r.text.contains("robot"),
         "{}",
+        r.text
+    );
+    let r = s.eval_line(":assert in(bottom)");
+    assert!(
+        r.text.contains("E0704"),
+        "wrong number of arguments: {}",
+        r.text
+    );
+    let r = s.eval_line(":explain WeldCorner(arm, bottom, right, f_bottom, f_right)");
+    assert!(
+        r.text.contains("E0706") && r.text.contains("WeldCorner90"),
+        "an unknown action, with did you mean: {}",
         r.text
     );
     let r = s.eval_line(":plna");

@@ -7,6 +7,7 @@ pub mod api_doc;
 pub mod call;
 pub mod catalogue;
 pub mod check;
+pub mod codes;
 pub mod engine;
 pub mod lower;
 pub mod model_scene;

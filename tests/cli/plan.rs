@@ -62,6 +62,37 @@ fn conflicting_goals_are_exit_3_naming_both() {
 }
 
 #[test]
+fn goals_that_exclude_each_other_are_e0602_naming_the_pair() {
+    let o = asmplan(&["plan", "tests/cli/fixtures/no_plan_mutex.asm"]);
+    assert_eq!(code(&o), 3);
+    let err = stderr(&o);
+    assert!(err.contains("[E0602]"), "{err}");
+    assert!(
+        stdout(&o).contains(
+            "exclude each other in every reachable state: in(tube1, f1) and in(tube1, f2)"
+        ),
+        "{}",
+        stdout(&o)
+    );
+}
+
+#[test]
+fn ff_alone_proves_no_plan_by_exhausting_the_states_e0604() {
+    let o = asmplan(&["plan", "--engine", "ff", "examples/no_plan_conflict.asm"]);
+    assert_eq!(code(&o), 3);
+    let err = stderr(&o);
+    assert!(err.contains("[E0604]"), "{err}");
+    assert!(
+        err.contains("every reachable state (24) was explored"),
+        "{err}"
+    );
+    assert!(
+        err.contains("no_plan_conflict.asm:21:9"),
+        "on the goals: {err}"
+    );
+}
+
+#[test]
 fn json_has_the_steps_and_the_engine() {
     let o = asmplan(&["plan", "examples/kitting.asm", "--json"]);
     assert_eq!(code(&o), 0);

@@ -68,6 +68,10 @@ fn an_injected_fault_fails_the_run_at_its_step() {
     assert_eq!(code(&o), 5, "{}", stdout(&o));
     let err = stderr(&o);
     assert!(err.contains("execution failed in plan step"), "{err}");
+    assert!(
+        err.contains("[E0801]"),
+        "the failure is a diagnostic: {err}"
+    );
     assert!(err.contains("fingers closed on nothing"), "{err}");
     assert!(err.contains("tube2"), "{err}");
 }

@@ -1,7 +1,7 @@
 //! Repository rules as tests: the crate dependency direction, `//!` headers on every module,
-//! no trailing whitespace, every diagnostic code documented.
+//! no trailing whitespace, every diagnostic code registered, documented, emitted and tested.
 
-use crate::support::root;
+use crate::support::{asmplan, code, json, root, stderr, stdout};
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -100,15 +100,11 @@ fn every_module_has_a_header_and_no_trailing_whitespace() {
     }
 }
 
-/// Every `"E0123"`/`"W0123"` code literal in the sources.
-fn codes_in_sources() -> Vec<(String, PathBuf)> {
-    let mut files = Vec::new();
-    for dir in ["src", "lang/src", "planner/src", "stdlib/src", "sim/src"] {
-        rust_files(&root().join(dir), &mut files);
-    }
+/// Every `"E0123"`/`"W0123"` code literal in `files`, with the first file naming it.
+fn code_literals(files: &[PathBuf]) -> Vec<(String, PathBuf)> {
     let mut out = Vec::new();
     for file in files {
-        let text = fs::read_to_string(&file).expect("readable");
+        let text = fs::read_to_string(file).expect("readable");
         let bytes = text.as_bytes();
         for i in 0..bytes.len().saturating_sub(6) {
             let w = &bytes[i..i + 7];
@@ -126,16 +122,147 @@ fn codes_in_sources() -> Vec<(String, PathBuf)> {
     out
 }
 
-#[test]
-fn every_diagnostic_code_is_documented() {
-    let docs = fs::read_to_string(root().join("docs/diagnostics.md")).expect("docs/diagnostics.md");
-    let codes = codes_in_sources();
-    assert!(codes.len() > 40, "found the codes: {}", codes.len());
-    for (code, file) in codes {
-        assert!(
-            docs.contains(&format!("`{code}`")),
-            "{code} (used in {}) has no line in docs/diagnostics.md",
-            file.display()
-        );
+/// The library and application sources, without the registries (`codes.rs`) themselves.
+fn emitting_sources() -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    for dir in ["src", "lang/src", "planner/src", "stdlib/src", "sim/src"] {
+        rust_files(&root().join(dir), &mut files);
     }
+    files.retain(|f| f.file_name().and_then(|n| n.to_str()) != Some("codes.rs"));
+    files
+}
+
+/// The registered codes, from `asmplan explain --all --json`.
+fn registered() -> Vec<(String, String)> {
+    let out = asmplan(&["explain", "--all", "--json"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let doc = json(&out);
+    assert_eq!(doc["schema"], 1);
+    doc["codes"]
+        .as_array()
+        .expect("codes")
+        .iter()
+        .map(|c| {
+            (
+                c["code"].as_str().expect("code").to_string(),
+                c["severity"].as_str().expect("severity").to_string(),
+            )
+        })
+        .collect()
+}
+
+/// docs/diagnostics.md is generated from the registries: `UPDATE_EXPECT=1` rewrites it.
+#[test]
+fn diagnostics_index_is_generated_from_the_registries() {
+    let out = asmplan(&["explain", "--all"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let generated = stdout(&out);
+    let path = root().join("docs/diagnostics.md");
+    if std::env::var_os("UPDATE_EXPECT").is_some() {
+        fs::write(&path, &generated).expect("write docs/diagnostics.md");
+    }
+    let docs = fs::read_to_string(&path).expect("docs/diagnostics.md");
+    assert!(
+        docs == generated,
+        "docs/diagnostics.md differs from `asmplan explain --all` (edit the registries in \
+         */src/codes.rs, then UPDATE_EXPECT=1 cargo test --test cli tidy)"
+    );
+}
+
+/// One rule for every code: registered (so documented), emitted somewhere, shown by a test.
+#[test]
+fn every_code_is_registered_emitted_and_tested() {
+    let registered = registered();
+    assert!(
+        registered.len() > 80,
+        "found the codes: {}",
+        registered.len()
+    );
+    let mut problems = Vec::new();
+    let emitted = code_literals(&emitting_sources());
+    for (code, file) in &emitted {
+        if !registered.iter().any(|(c, _)| c == code) {
+            problems.push(format!(
+                "{code} (used in {}) is not in any */src/codes.rs registry",
+                file.display()
+            ));
+        }
+    }
+    // What tests can show: test sources, fixtures and expected outputs, in-source test modules.
+    let mut shown = String::new();
+    for dir in [
+        "tests",
+        "lang/tests",
+        "planner/tests",
+        "stdlib/tests",
+        "sim/tests",
+    ] {
+        for file in all_files(&root().join(dir)) {
+            shown += &fs::read_to_string(file).unwrap_or_default();
+        }
+    }
+    for file in emitting_sources() {
+        let text = fs::read_to_string(&file).unwrap_or_default();
+        if file.file_name().and_then(|n| n.to_str()) == Some("tests.rs") {
+            shown += &text;
+        } else if let Some(at) = text.find("#[cfg(test)]") {
+            shown += &text[at..];
+        }
+    }
+    for (code, severity) in &registered {
+        let letter = if severity == "error" { "E" } else { "W" };
+        if !code.starts_with(letter) {
+            problems.push(format!("{code} is registered as a {severity}"));
+        }
+        if !emitted.iter().any(|(c, _)| c == code) {
+            problems.push(format!("{code} is registered but nothing emits it"));
+        }
+        if !shown.contains(code.as_str()) {
+            problems.push(format!("{code} is not shown by any test or fixture"));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// Every file under `dir` (fixtures have many extensions), skipping build output.
+fn all_files(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let Ok(entries) = fs::read_dir(dir) else {
+        return out;
+    };
+    let mut entries: Vec<_> = entries.flatten().map(|e| e.path()).collect();
+    entries.sort();
+    for p in entries {
+        let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if p.is_dir() {
+            if name != "target" && name != "node_modules" && !name.starts_with('.') {
+                out.extend(all_files(&p));
+            }
+        } else {
+            out.push(p);
+        }
+    }
+    out
+}
+
+#[test]
+fn explain_prints_one_code_and_refuses_an_unknown_one() {
+    let o = asmplan(&["explain", "w0230"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(
+        stdout(&o).starts_with("W0230 (warning; Checking)\na fact written by hand"),
+        "{}",
+        stdout(&o)
+    );
+    let o = asmplan(&["explain", "E0213x"]);
+    assert_eq!(code(&o), 2);
+    assert!(
+        stderr(&o).contains("did you mean `E0213`"),
+        "{}",
+        stderr(&o)
+    );
+    let o = asmplan(&["explain", "E0212", "--json"]);
+    let v = json(&o);
+    assert_eq!(v["severity"], "error", "{v}");
+    assert_eq!(v["section"], "Checking (E02xx, W02xx)", "{v}");
 }

@@ -83,9 +83,23 @@ fn a_plan_that_stops_short_names_the_unmet_goal() {
         short.to_str().expect("utf-8"),
     ]);
     assert_eq!(code(&o), 1, "unknown names are input errors");
+    assert!(stderr(&o).contains("[E0902]"), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("unknown object `ball9`")
             && stderr(&o).contains("unknown action `fly`"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::write(&short, "(pick ball1 rooma left)\npick ball1 rooma left\n").expect("write");
+    let o = asmplan(&[
+        "validate",
+        GRIPPER[0],
+        GRIPPER[1],
+        short.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code(&o), 1, "a line that is not a step is an input error");
+    assert!(
+        stderr(&o).contains("[E0901]") && stderr(&o).contains("short.plan:2:1"),
         "{}",
         stderr(&o)
     );

@@ -1,0 +1,89 @@
+//! The diagnostic codes the application emits (REPL input, execution, plans from elsewhere), and
+//! every crate's registry in the order of `docs/diagnostics.md`. Knows nothing of where they are emitted.
+
+use lang::codes::{Code, Section};
+
+/// REPL input.
+pub const REPL_INPUT: Section = Section {
+    title: r#"REPL input (E07xx)"#,
+    intro: r#"Reported by `asmplan repl` for what is typed at its prompt, pointing into the typed line (`<repl:N>`)."#,
+    codes: &[
+        Code::error(
+            "E0701",
+            r#"a typed fact or action call that does not parse (`pred(obj, …)` separated by commas)."#,
+        ),
+        Code::error("E0702", r#"an unknown predicate, with "did you mean"."#),
+        Code::error("E0703", r#"an unknown object, with "did you mean"."#),
+        Code::error(
+            "E0704",
+            r#"a predicate given the wrong number of arguments."#,
+        ),
+        Code::error(
+            "E0705",
+            r#"an object whose type does not fit the predicate's argument."#,
+        ),
+        Code::error(
+            "E0706",
+            r#"an unknown action in `:explain ACTION(args)`, with "did you mean"."#,
+        ),
+    ],
+};
+
+/// Execution.
+pub const EXECUTION: Section = Section {
+    title: r#"Execution (E08xx)"#,
+    intro: r#"Reported by `asmplan run` when the simulated robot program fails, at the `.asm` action whose program failed (through the source map)."#,
+    codes: &[Code::error(
+        "E0801",
+        r#"execution failed in a plan step; the label gives the physical reason (a slip, a collision, an unreachable place, a weld of tubes that do not touch, …)."#,
+    )],
+};
+
+/// Plans from elsewhere.
+pub const PLANS_FROM_ELSEWHERE: Section = Section {
+    title: r#"Plans from elsewhere (E09xx)"#,
+    intro: r#"Reported by `asmplan validate` and by `lower --plan`/`run --plan`, pointing into the plan file."#,
+    codes: &[
+        Code::error(
+            "E0901",
+            r#"a plan file line that is not `(action arg …)` (an optional `time:` prefix and `;` comments are allowed)."#,
+        ),
+        Code::error(
+            "E0902",
+            r#"an unknown action or object in a plan step (with "did you mean"), or the wrong number of arguments."#,
+        ),
+        Code::error(
+            "E0903",
+            r#"a plan step whose action is not applicable: the label names the first unmet precondition, the hint the others."#,
+        ),
+        Code::error(
+            "E0904",
+            r#"the plan ends with goal literals unmet (on the first unmet goal; the hint lists them all)."#,
+        ),
+    ],
+};
+
+/// The sections this crate registers, in the order of `docs/diagnostics.md`.
+pub const SECTIONS: &[Section] = &[REPL_INPUT, EXECUTION, PLANS_FROM_ELSEWHERE];
+
+/// Every crate's sections, in the order of `docs/diagnostics.md`.
+pub fn all() -> Vec<Section> {
+    [
+        lang::codes::SECTIONS,
+        stdlib::codes::SECTIONS,
+        planner::codes::SECTIONS,
+        SECTIONS,
+    ]
+    .concat()
+}
+
+/// The whole index, as `docs/diagnostics.md` holds it.
+pub fn index_markdown() -> String {
+    lang::codes::index_markdown(&all())
+}
+
+/// One code's entry, if it exists.
+pub fn explain(code: &str) -> Option<(Section, Code)> {
+    let all = all();
+    lang::codes::find(&all, code).map(|(s, c)| (*s, *c))
+}
