@@ -57,52 +57,9 @@ const CELL_ATTRS: &[AttrRule] = &[
     },
 ];
 
-/// The std::welding prelude as stdlib ships it (its attribute table mirrored here, since
-/// lang cannot depend on stdlib).
-const WELDING_ATTRS: &[AttrRule] = &[
-    AttrRule {
-        ty: "robot",
-        name: "base",
-        shape: AttrShape::List(2),
-        doc: "where the arm stands on the floor plan, [x, y] mm",
-    },
-    AttrRule {
-        ty: "robot",
-        name: "reach",
-        shape: AttrShape::Number,
-        doc: "how far the arm reaches from its base, mm",
-    },
-    AttrRule {
-        ty: "container",
-        name: "at",
-        shape: AttrShape::List(2),
-        doc: "centre of the container on the table, [x, y] mm",
-    },
-    AttrRule {
-        ty: "fastener",
-        name: "at",
-        shape: AttrShape::List(2),
-        doc: "centre of the clamp, [x, y] mm",
-    },
-    AttrRule {
-        ty: "fastener",
-        name: "angle",
-        shape: AttrShape::Number,
-        doc: "direction of the tube it holds, degrees from the x axis",
-    },
-    AttrRule {
-        ty: "tube",
-        name: "length",
-        shape: AttrShape::Number,
-        doc: "the tube's length, mm",
-    },
-    AttrRule {
-        ty: "tube",
-        name: "diameter",
-        shape: AttrShape::Number,
-        doc: "the tube's outer diameter, mm",
-    },
-];
+/// The std::welding attribute table, included from stdlib's one copy (lang cannot depend on
+/// stdlib).
+const WELDING_ATTRS: &[AttrRule] = include!("../../stdlib/src/prelude/welding_attrs.rs.in");
 
 fn preludes() -> [Prelude; 2] {
     [

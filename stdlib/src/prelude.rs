@@ -10,69 +10,9 @@ use lang::{AttrRule, AttrShape, Diagnostic, Prelude};
 /// The text of `std::welding`.
 pub const WELDING: &str = include_str!("prelude/welding.asm");
 
-/// The geometry table of `std::welding` (millimetres and degrees).
-pub const WELDING_ATTRS: &[AttrRule] = &[
-    AttrRule {
-        ty: "robot",
-        name: "base",
-        shape: AttrShape::List(2),
-        doc: "where the arm stands on the floor plan, [x, y] mm",
-    },
-    AttrRule {
-        ty: "robot",
-        name: "reach",
-        shape: AttrShape::Number,
-        doc: "how far the arm reaches from its base, mm",
-    },
-    AttrRule {
-        ty: "container",
-        name: "at",
-        shape: AttrShape::List(2),
-        doc: "centre of the container on the table, [x, y] mm",
-    },
-    AttrRule {
-        ty: "fastener",
-        name: "at",
-        shape: AttrShape::List(2),
-        doc: "centre of the clamp, [x, y] mm",
-    },
-    AttrRule {
-        ty: "fastener",
-        name: "angle",
-        shape: AttrShape::Number,
-        doc: "direction of the tube it holds, degrees from the x axis",
-    },
-    AttrRule {
-        ty: "tube",
-        name: "length",
-        shape: AttrShape::Number,
-        doc: "the tube's length, mm",
-    },
-    AttrRule {
-        ty: "tube",
-        name: "diameter",
-        shape: AttrShape::Number,
-        doc: "the tube's outer diameter, mm",
-    },
-    AttrRule {
-        ty: "robot",
-        name: "payload",
-        shape: AttrShape::Number,
-        doc: "the heaviest load the arm may carry, kg (default 6, a KUKA KR 6 R900's rated payload)",
-    },
-    AttrRule {
-        ty: "tube",
-        name: "wall",
-        shape: AttrShape::Number,
-        doc: "the tube's wall thickness, mm (default 2)",
-    },
-    AttrRule {
-        ty: "tube",
-        name: "density",
-        shape: AttrShape::Number,
-        doc: "the tube material's density, kg/m³ (default 7850, steel)",
-    },
-];
+/// The geometry table of `std::welding` (millimetres and degrees), from
+/// `prelude/welding_attrs.rs.in`, which the tests of lang and planner include too.
+pub const WELDING_ATTRS: &[AttrRule] = include!("prelude/welding_attrs.rs.in");
 
 /// E0507: a welding attribute outside its documented range, for a command that simulates.
 pub const E_RANGE: &str = "E0507";

@@ -9,11 +9,18 @@ use planner::{Fact, FactId, Operator, Options, Outcome, Task};
 
 pub const WELDING: &str = include_str!("../../../stdlib/src/prelude/welding.asm");
 
+/// The std::welding attribute table, included from stdlib's one copy (the planner cannot
+/// depend on stdlib); its derive rules read these attributes.
+pub const WELDING_ATTRS: &[lang::AttrRule] = {
+    use lang::{AttrRule, AttrShape};
+    include!("../../../stdlib/src/prelude/welding_attrs.rs.in")
+};
+
 pub fn preludes() -> [lang::Prelude; 1] {
     [lang::Prelude {
         path: "std::welding",
         text: WELDING,
-        attrs: &[],
+        attrs: WELDING_ATTRS,
     }]
 }
 
