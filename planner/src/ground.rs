@@ -172,6 +172,10 @@ fn check_model(program: &Program) -> Result<(), GroundError> {
 
 fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<Task, GroundError> {
     check_model(program)?;
+    // Derived facts join the statics; numeric conditions filter bindings (numeric.rs).
+    let derived = crate::numeric::with_derived(program);
+    let program: &Program = &derived;
+    let numeric = crate::numeric::NumCheck::new(program);
     let dom = &program.domain;
     let prob = &program.problem;
     let n_preds = dom.preds.len();
@@ -342,7 +346,7 @@ fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<T
                     stopped = Some(e);
                     return false;
                 }
-                if seen.contains(&(action_id, args.to_vec())) {
+                if seen.contains(&(action_id, args.to_vec())) || !numeric.holds(action, args) {
                     return true;
                 }
                 let negs_ok = action.pre.iter().all(|c| match c {

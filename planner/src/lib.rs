@@ -17,6 +17,7 @@ mod graphplan;
 mod ground;
 mod join;
 mod landmarks;
+pub mod numeric;
 pub mod pack;
 pub mod postprocess;
 pub mod reference;
