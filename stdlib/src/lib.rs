@@ -8,6 +8,7 @@ pub mod call;
 pub mod catalogue;
 pub mod check;
 pub mod engine;
+pub mod geometry;
 pub mod lower;
 pub mod model_scene;
 pub mod names;

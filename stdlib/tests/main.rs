@@ -3,6 +3,7 @@
 
 mod api_doc;
 mod check;
+mod derived;
 mod golden;
 mod lower;
 mod recording;

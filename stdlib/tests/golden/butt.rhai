@@ -22,24 +22,24 @@ scene_goal("butt", ["left", "right"]);
 
 // ---- actions: one function per action schema, from its `do` block ----
 
-// PickAndPlace(r: robot, c: container, f: fastener, t: tube) — its do block at <std::welding>:25
+// PickAndPlace(r: robot, c: container, f: fastener, t: tube) — its do block at <std::welding>:55
 fn PickAndPlace(r, c, f, t) {
     open(r, f);
     pick_and_place(r, c, f, t);
     close(r, f);
 }
 
-// WeldCorner90(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:37
+// WeldCorner90(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:67
 fn WeldCorner90(r, a, b, fa, fb) {
     weld(r, a, b);
 }
 
-// WeldTee(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:47
+// WeldTee(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:77
 fn WeldTee(r, a, b, fa, fb) {
     weld(r, a, b);
 }
 
-// WeldButt(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:57
+// WeldButt(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:87
 fn WeldButt(r, a, b, fa, fb) {
     weld(r, a, b);
 }
@@ -54,17 +54,17 @@ let right = object("right");
 
 // ---- plan: 3 steps ----
 
-// step 1 of 3: PickAndPlace(arm, tray, f1, left)
+// step 1 of 3: PickAndPlace(arm, tray, f2, left)
 begin_step(1);
-PickAndPlace(arm, tray, f1, left);
+PickAndPlace(arm, tray, f2, left);
 end_step(1);
 
-// step 2 of 3: PickAndPlace(arm, tray, f2, right)
+// step 2 of 3: PickAndPlace(arm, tray, f1, right)
 begin_step(2);
-PickAndPlace(arm, tray, f2, right);
+PickAndPlace(arm, tray, f1, right);
 end_step(2);
 
-// step 3 of 3: WeldButt(arm, left, right, f1, f2)
+// step 3 of 3: WeldButt(arm, left, right, f2, f1)
 begin_step(3);
-WeldButt(arm, left, right, f1, f2);
+WeldButt(arm, left, right, f2, f1);
 end_step(3);

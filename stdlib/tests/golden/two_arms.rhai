@@ -69,24 +69,24 @@ scene_goal("corner90", ["e4", "e1"]);
 
 // ---- actions: one function per action schema, from its `do` block ----
 
-// PickAndPlace(r: robot, c: container, f: fastener, t: tube) — its do block at <std::welding>:25
+// PickAndPlace(r: robot, c: container, f: fastener, t: tube) — its do block at <std::welding>:55
 fn PickAndPlace(r, c, f, t) {
     open(r, f);
     pick_and_place(r, c, f, t);
     close(r, f);
 }
 
-// WeldCorner90(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:37
+// WeldCorner90(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:67
 fn WeldCorner90(r, a, b, fa, fb) {
     weld(r, a, b);
 }
 
-// WeldTee(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:47
+// WeldTee(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:77
 fn WeldTee(r, a, b, fa, fb) {
     weld(r, a, b);
 }
 
-// WeldButt(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:57
+// WeldButt(r: robot, a: tube, b: tube, fa: fastener, fb: fastener) — its do block at <std::welding>:87
 fn WeldButt(r, a, b, fa, fb) {
     weld(r, a, b);
 }
