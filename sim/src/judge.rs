@@ -1,10 +1,12 @@
 //! Joint classification from tube poses: each tube as the segment of its axis, the angle between
 //! axes, the closest points and where they fall along each tube. Butt: parallel, ends meeting.
 //! Corner 90°: perpendicular, both closest points at ends. T: perpendicular, one end on the
-//! other's middle. Pure geometry: no rapier, no scene names.
+//! other's middle. The arithmetic is `stdlib::geometry`'s (one source of truth with the
+//! planner's derived facts); this file adapts it to nalgebra vectors. No rapier, no scene names.
 
 use crate::report::JointKind;
 use nalgebra::Vector3;
+use stdlib::geometry::{self, Joint};
 
 /// A tube's axis: from end `p0` to end `p1`, and its radius.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,92 +39,44 @@ pub struct Meeting {
     pub point_b: Vector3<f64>,
 }
 
-/// Closest points of two segments (Ericson, Real-Time Collision Detection 5.1.9).
-pub fn meet(a: &Segment, b: &Segment) -> Meeting {
-    let d1 = a.p1 - a.p0;
-    let d2 = b.p1 - b.p0;
-    let r = a.p0 - b.p0;
-    let (aa, ee, f) = (d1.dot(&d1), d2.dot(&d2), d2.dot(&r));
-    let c = d1.dot(&r);
-    let bb = d1.dot(&d2);
-    let denom = aa * ee - bb * bb;
-    let mut s = if denom > 1e-9 {
-        ((bb * f - c * ee) / denom).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let mut t = (bb * s + f) / ee;
-    if t < 0.0 {
-        t = 0.0;
-        s = (-c / aa).clamp(0.0, 1.0);
-    } else if t > 1.0 {
-        t = 1.0;
-        s = ((bb - c) / aa).clamp(0.0, 1.0);
+fn to_plain(s: &Segment) -> geometry::Segment {
+    geometry::Segment {
+        p0: s.p0.into(),
+        p1: s.p1.into(),
+        radius: s.radius,
     }
-    // Parallel segments: take the middle of the overlap as the meeting, not an arbitrary end.
-    if denom <= 1e-9 {
-        let ends = [
-            (0.0, param(b, a.p0)),
-            (1.0, param(b, a.p1)),
-            (param(a, b.p0), 0.0),
-            (param(a, b.p1), 1.0),
-        ];
-        let dist = |(s, t): (f64, f64)| ((a.p0 + d1 * s) - (b.p0 + d2 * t)).norm();
-        let best = ends
-            .iter()
-            .copied()
-            .min_by(|x, y| dist(*x).total_cmp(&dist(*y)))
-            .unwrap_or((s, t));
-        s = best.0;
-        t = best.1;
-    }
-    let pa = a.p0 + d1 * s;
-    let pb = b.p0 + d2 * t;
-    let cos = a.dir().dot(&b.dir()).abs().min(1.0);
+}
+
+fn from_plain(m: geometry::Meeting) -> Meeting {
     Meeting {
-        angle_deg: cos.acos().to_degrees(),
-        distance: (pa - pb).norm(),
-        s,
-        t,
-        point_a: pa,
-        point_b: pb,
+        angle_deg: m.angle_deg,
+        distance: m.distance,
+        s: m.s,
+        t: m.t,
+        point_a: m.point_a.into(),
+        point_b: m.point_b.into(),
     }
 }
 
-fn param(seg: &Segment, p: Vector3<f64>) -> f64 {
-    let ab = seg.p1 - seg.p0;
-    ((p - seg.p0).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0)
+/// Closest points of two segments: `stdlib::geometry::meet`, the computation the planner's
+/// geometry cross-checks use too.
+pub fn meet(a: &Segment, b: &Segment) -> Meeting {
+    from_plain(geometry::meet(&to_plain(a), &to_plain(b)))
 }
 
-/// Angle tolerance, degrees; distance slack beyond touching, mm.
-pub const ANGLE_TOL: f64 = 5.0;
-pub const DIST_SLACK: f64 = 3.0;
+/// Angle tolerance, degrees; distance slack beyond touching, mm (`stdlib::geometry`'s).
+pub use geometry::{ANGLE_TOL, DIST_SLACK};
 
-fn at_end(seg: &Segment, u: f64) -> bool {
-    let zone = (seg.radius + DIST_SLACK) / seg.length();
-    u <= zone || u >= 1.0 - zone
-}
-
-/// The joint two tubes form, if any; for a tee, `Some(true)` means `a` is the stem.
+/// The joint two tubes form, if any (`stdlib::geometry::classify`); for a tee, `Some(true)`
+/// means `a` is the stem.
 pub fn classify(a: &Segment, b: &Segment) -> (Option<JointKind>, Option<bool>, Meeting) {
-    let m = meet(a, b);
-    let (ea, eb) = (at_end(a, m.s), at_end(b, m.t));
-    if m.angle_deg < ANGLE_TOL && m.distance < DIST_SLACK && ea && eb {
-        return (Some(JointKind::Butt), None, m);
-    }
-    let touching = m.distance <= a.radius.max(b.radius) + DIST_SLACK;
-    if (m.angle_deg - 90.0).abs() < ANGLE_TOL && touching {
-        if ea && eb {
-            return (Some(JointKind::Corner90), None, m);
-        }
-        if ea && !eb {
-            return (Some(JointKind::Tee), Some(true), m);
-        }
-        if eb && !ea {
-            return (Some(JointKind::Tee), Some(false), m);
-        }
-    }
-    (None, None, m)
+    let (kind, stem, m) = geometry::classify(&to_plain(a), &to_plain(b));
+    let kind = kind.map(|k| match k {
+        Joint::Butt => JointKind::Butt,
+        Joint::Corner90 => JointKind::Corner90,
+        Joint::Tee => JointKind::Tee,
+    });
+    (kind, stem, from_plain(m))
 }
 
 #[cfg(test)]

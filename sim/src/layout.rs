@@ -10,6 +10,7 @@
 
 use crate::config::SimConfig;
 use crate::error::SetupError;
+use stdlib::geometry;
 use stdlib::{Handle, Kind, SceneSpec};
 
 /// Height of the tray's bottom plate above the table top, mm.
@@ -224,16 +225,16 @@ impl Layout {
                     let at = need(spec, i, "at", 2, "[x, y]", &mut problems);
                     let angle = need(spec, i, "angle", 1, "degrees", &mut problems);
                     if let (Some(at), Some(angle)) = (at, angle) {
-                        let a = angle[0].to_radians();
                         let (along, across) = config.moved(&o.name).unwrap_or((0.0, 0.0));
+                        let clamp = geometry::Clamp {
+                            at: [at[0], at[1]],
+                            angle_deg: angle[0],
+                        };
                         layout.fasteners.push(FastenerGeom {
                             handle,
                             name: o.name.clone(),
-                            at: [at[0], at[1]],
-                            actual_at: [
-                                at[0] + along * a.cos() - across * a.sin(),
-                                at[1] + along * a.sin() + across * a.cos(),
-                            ],
+                            at: clamp.at,
+                            actual_at: geometry::displaced(clamp, along, across),
                             angle_deg: angle[0],
                         });
                     }
@@ -455,10 +456,15 @@ pub fn seat_height(radius: f64) -> f64 {
 
 impl Layout {
     /// Where a tube of `radius` lies when clamped in fastener `f` as the program believes it.
+    /// The plan position is `stdlib::geometry::clamped_pose`, the one the derived facts use.
     pub fn seat_pose(f: &FastenerGeom, radius: f64) -> PlanPose {
+        let (centre, yaw) = geometry::clamped_pose(geometry::Clamp {
+            at: f.at,
+            angle_deg: f.angle_deg,
+        });
         PlanPose {
-            centre: [f.at[0], f.at[1], seat_height(radius)],
-            yaw: f.angle_deg.to_radians(),
+            centre: [centre[0], centre[1], seat_height(radius)],
+            yaw,
         }
     }
 
