@@ -55,13 +55,18 @@ fn names(program: &Program, task: &Task, goals: &[FactId]) -> String {
 pub fn render_why(program: &Program, task: &Task, why: &Why) -> String {
     match why {
         Why::Unreachable { goals } => format!(
-            "no action can ever make {} true: {}",
+            "no action can ever make {} true: {}{}",
             if goals.len() == 1 {
                 "this goal"
             } else {
                 "these goals"
             },
-            names(program, task, goals)
+            names(program, task, goals),
+            // Facts that never change (the geometry's among them) that stand in the way.
+            crate::numeric::explain_unreachable(program, task, goals)
+                .iter()
+                .map(|r| format!("; {}", r.text))
+                .collect::<String>()
         ),
         Why::Mutex { pairs } => {
             let list: Vec<String> = pairs
@@ -143,6 +148,14 @@ pub fn outcome_diagnostic(program: &Program, task: &Task, why: &Why) -> Diagnost
                     "cannot hold together with the first"
                 }
             };
+            d = d.with_secondary(span, label);
+        }
+    }
+    if let Why::Unreachable { goals } = why {
+        for (span, label) in crate::numeric::explain_unreachable(program, task, goals)
+            .into_iter()
+            .flat_map(|r| r.at)
+        {
             d = d.with_secondary(span, label);
         }
     }
