@@ -44,6 +44,8 @@ pub enum Command {
     Validate(ValidateArgs),
     /// An interactive session: load a cell, plan, step, lower, run.
     Repl(ReplArgs),
+    /// Explain a diagnostic code (`asmplan explain E0212`), or print the whole index with `--all`.
+    Explain(ExplainArgs),
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
     Completions(CompletionsArgs),
     /// Print the manual page (roff) on standard output.
@@ -177,6 +179,10 @@ pub struct RunArgs {
     /// its axis and DY mm across; default 0,30).
     #[arg(long)]
     pub fault: Vec<String>,
+    /// When a step fails: observe the cell, plan again from what is there and carry on, at
+    /// most N times (default 3; each replan under the planner's limits).
+    #[arg(long, value_name = "N", num_args = 0..=1, default_missing_value = "3", require_equals = true)]
+    pub replan: Option<usize>,
     /// Overwrite output files (or write through symlinks) if they exist.
     #[arg(long)]
     pub force: bool,
@@ -211,6 +217,19 @@ pub struct ValidateArgs {
 pub struct ReplArgs {
     /// A `.asm` file to load first.
     pub file: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct ExplainArgs {
+    /// A diagnostic code such as `E0212` or `W0230` (as printed in brackets by every command).
+    #[arg(required_unless_present = "all", conflicts_with = "all")]
+    pub code: Option<String>,
+    /// Print every code, as the Markdown of docs/diagnostics.md.
+    #[arg(long)]
+    pub all: bool,
+    /// Print the entry (or every entry) as JSON on standard output.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args, Debug)]

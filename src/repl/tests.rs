@@ -80,7 +80,7 @@ fn typos_get_diagnostics_pointing_into_the_line() {
     );
     let r = s.eval_line(":assert inn(bottom, tray)");
     assert!(
-        r.text.contains("unknown predicate") && r.text.contains("`in`"),
+        r.text.contains("E0702") && r.text.contains("unknown predicate") && r.text.contains("`in`"),
         "{}",
         r.text
     );
@@ -90,6 +90,18 @@ fn typos_get_diagnostics_pointing_into_the_line() {
     assert!(
         r.text.contains("E0705") && r.text.contains("robot"),
         "{}",
+        r.text
+    );
+    let r = s.eval_line(":assert in(bottom)");
+    assert!(
+        r.text.contains("E0704"),
+        "wrong number of arguments: {}",
+        r.text
+    );
+    let r = s.eval_line(":explain WeldCorner(arm, bottom, right, f_bottom, f_right)");
+    assert!(
+        r.text.contains("E0706") && r.text.contains("WeldCorner90"),
+        "an unknown action, with did you mean: {}",
         r.text
     );
     let r = s.eval_line(":plna");
@@ -171,4 +183,27 @@ fn brace_counting_for_multiline_input() {
     assert_eq!(super::terminal::open_braces("domain d {"), 1);
     assert_eq!(super::terminal::open_braces("domain d { // }\n"), 1);
     assert_eq!(super::terminal::open_braces("domain d { }"), 0);
+}
+
+#[test]
+fn run_takes_faults_and_replans() {
+    let mut s = session_with_frame();
+    let r = s.eval_line(":plan");
+    assert!(r.text.contains("8 steps"), "{}", r.text);
+    let r = s.eval_line(":run --fault slip:right --replan");
+    assert!(
+        r.text.contains("repaired plan 1") && r.text.contains("all joints verified"),
+        "{}",
+        r.text
+    );
+    let r = s.eval_line(":run --fault missing:left --replan=1");
+    assert!(
+        r.text.contains("no plan from the observed state") && r.text.contains("left"),
+        "{}",
+        r.text
+    );
+    let r = s.eval_line(":run --replan=x");
+    assert!(r.text.contains("whole number"), "{}", r.text);
+    let r = s.eval_line(":run --fast");
+    assert!(r.text.contains("usage: :run"), "{}", r.text);
 }

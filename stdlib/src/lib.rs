@@ -7,6 +7,7 @@ pub mod api_doc;
 pub mod call;
 pub mod catalogue;
 pub mod check;
+pub mod codes;
 pub mod engine;
 pub mod geometry;
 pub mod lower;
@@ -19,6 +20,7 @@ pub mod run_error;
 pub mod runtime;
 pub mod scene;
 mod session;
+pub mod snippet;
 pub mod source_map;
 
 pub use call::RobotCall;
