@@ -14,6 +14,16 @@ const EXAMPLES: &[(&str, i32, &str)] = &[
         "plan: 8 steps, 8 actions (engine ff; the step count is proven optimal)",
     ),
     ("two_arms", 0, "plan: 8 steps, 16 actions"),
+    // The same cells with no reach or joint facts written: derived from the geometry.
+    ("corner_derived", 0, "plan: 3 steps, 3 actions"),
+    ("tee_derived", 0, "plan: 3 steps, 3 actions"),
+    ("butt_derived", 0, "plan: 3 steps, 3 actions"),
+    (
+        "frame_derived",
+        0,
+        "plan: 8 steps, 8 actions (engine ff; the step count is proven optimal)",
+    ),
+    ("two_arms_derived", 0, "plan: 8 steps, 16 actions"),
     ("kitting", 0, "plan: 6 steps, 6 actions"),
     ("no_plan_unreachable", 3, "corner90(tube1, tube2)"),
     ("no_plan_conflict", 3, "corner90(tube1, tube3)"),
@@ -92,5 +102,33 @@ fn every_solvable_example_lowers_and_passes_the_recording_robot() {
             stdout(&out),
             stderr(&out)
         );
+    }
+}
+
+/// The `*_derived` examples (no reach or joint facts written) plan to the same step and action
+/// counts as their originals and are verified in the sandbox: every joint found and welded.
+#[test]
+fn derived_examples_match_their_originals_and_are_verified_in_the_sandbox() {
+    let summary = |file: &str| -> String {
+        let out = asmplan(&["plan", file]);
+        assert_eq!(code(&out), 0, "{file}\n{}", stderr(&out));
+        stdout(&out)
+            .lines()
+            .find(|l| l.starts_with("plan: "))
+            .map(|l| l.split(" (").next().unwrap_or(l).to_string())
+            .unwrap_or_else(|| panic!("{file}: no plan line\n{}", stdout(&out)))
+    };
+    for &(name, ..) in EXAMPLES.iter().filter(|e| e.0.ends_with("_derived")) {
+        let original = name.trim_end_matches("_derived");
+        let derived = format!("examples/{name}.asm");
+        assert_eq!(
+            summary(&derived),
+            summary(&format!("examples/{original}.asm")),
+            "{name}: the same plan length as {original}"
+        );
+        let out = asmplan(&["run", &derived, "--json"]);
+        assert_eq!(code(&out), 0, "{name}: run\n{}{}", stdout(&out), stderr(&out));
+        let v: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("json report");
+        assert_eq!(v["verdict"], "all_verified", "{name}: {v}");
     }
 }

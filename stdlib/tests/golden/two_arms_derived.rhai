@@ -1,21 +1,21 @@
 // Robot program for problem `two_arms` (domain `welding`), lowered by asmplan 0.1.0 from examples/two_arms_derived.asm.
-// Plan: 9 steps, 16 actions, found by the ff planner. Robots: west, east (one track each per step).
+// Plan: 8 steps, 16 actions, found by the ff planner. Robots: west, east (one track each per step).
 // Engine: asmplan's sandboxed Rhai (no files, modules or eval); the robot API is docs/robot-api.md.
 // Run it with `asmplan exec FILE.rhai --dry-run`. Change the .asm file and lower again rather than edit this.
 
 // ---- scene: the cell this program was lowered for (read by `asmplan exec`) ----
-scene_object("west", "robot", "robot", #{base: [-300.0, -450.0], reach: 800.0});
-scene_object("east", "robot", "robot", #{base: [300.0, -450.0], reach: 800.0});
-scene_object("tray_w", "container", "container", #{at: [-450.0, 250.0]});
-scene_object("tray_e", "container", "container", #{at: [450.0, 250.0]});
-scene_object("wb", "fastener", "fastener", #{angle: 0.0, at: [-262.5, -150.0]});
-scene_object("wr", "fastener", "fastener", #{angle: 90.0, at: [-100.0, -12.5]});
-scene_object("wt", "fastener", "fastener", #{angle: 0.0, at: [-237.5, 150.0]});
-scene_object("wl", "fastener", "fastener", #{angle: 90.0, at: [-400.0, 12.5]});
-scene_object("eb", "fastener", "fastener", #{angle: 0.0, at: [237.5, -150.0]});
-scene_object("er", "fastener", "fastener", #{angle: 90.0, at: [400.0, -12.5]});
-scene_object("et", "fastener", "fastener", #{angle: 0.0, at: [262.5, 150.0]});
-scene_object("el", "fastener", "fastener", #{angle: 90.0, at: [100.0, 12.5]});
+scene_object("west", "robot", "robot", #{base: [-450.0, -450.0], reach: 800.0});
+scene_object("east", "robot", "robot", #{base: [450.0, -450.0], reach: 800.0});
+scene_object("tray_w", "container", "container", #{at: [-600.0, 250.0]});
+scene_object("tray_e", "container", "container", #{at: [600.0, 250.0]});
+scene_object("wb", "fastener", "fastener", #{angle: 0.0, at: [-412.5, -150.0]});
+scene_object("wr", "fastener", "fastener", #{angle: 90.0, at: [-250.0, -12.5]});
+scene_object("wt", "fastener", "fastener", #{angle: 0.0, at: [-387.5, 150.0]});
+scene_object("wl", "fastener", "fastener", #{angle: 90.0, at: [-550.0, 12.5]});
+scene_object("eb", "fastener", "fastener", #{angle: 0.0, at: [387.5, -150.0]});
+scene_object("er", "fastener", "fastener", #{angle: 90.0, at: [550.0, -12.5]});
+scene_object("et", "fastener", "fastener", #{angle: 0.0, at: [412.5, 150.0]});
+scene_object("el", "fastener", "fastener", #{angle: 90.0, at: [250.0, 12.5]});
 scene_object("w1", "tube", "tube", #{diameter: 25.0, length: 300.0});
 scene_object("w2", "tube", "tube", #{diameter: 25.0, length: 300.0});
 scene_object("w3", "tube", "tube", #{diameter: 25.0, length: 300.0});
@@ -95,9 +95,9 @@ let e2 = object("e2");
 let e3 = object("e3");
 let e4 = object("e4");
 
-// ---- plan: 9 steps ----
+// ---- plan: 8 steps ----
 
-// step 1 of 9 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wr, w1), PickAndPlace(east, tray_e, er, e1)
+// step 1 of 8 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wr, w1), PickAndPlace(east, tray_e, er, e1)
 begin_step(1);
 track(west);
 PickAndPlace(west, tray_w, wr, w1);
@@ -105,7 +105,7 @@ track(east);
 PickAndPlace(east, tray_e, er, e1);
 end_step(1);
 
-// step 2 of 9 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wt, w2), PickAndPlace(east, tray_e, et, e2)
+// step 2 of 8 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wt, w2), PickAndPlace(east, tray_e, et, e2)
 begin_step(2);
 track(west);
 PickAndPlace(west, tray_w, wt, w2);
@@ -113,7 +113,7 @@ track(east);
 PickAndPlace(east, tray_e, et, e2);
 end_step(2);
 
-// step 3 of 9 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wl, w3), PickAndPlace(east, tray_e, el, e3)
+// step 3 of 8 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wl, w3), PickAndPlace(east, tray_e, el, e3)
 begin_step(3);
 track(west);
 PickAndPlace(west, tray_w, wl, w3);
@@ -121,7 +121,7 @@ track(east);
 PickAndPlace(east, tray_e, el, e3);
 end_step(3);
 
-// step 4 of 9 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wb, w4), PickAndPlace(east, tray_e, eb, e4)
+// step 4 of 8 (2 tracks, may run concurrently): PickAndPlace(west, tray_w, wb, w4), PickAndPlace(east, tray_e, eb, e4)
 begin_step(4);
 track(west);
 PickAndPlace(west, tray_w, wb, w4);
@@ -129,7 +129,7 @@ track(east);
 PickAndPlace(east, tray_e, eb, e4);
 end_step(4);
 
-// step 5 of 9 (2 tracks, may run concurrently): WeldCorner90(west, w1, w2, wr, wt), WeldCorner90(east, e1, e2, er, et)
+// step 5 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w1, w2, wr, wt), WeldCorner90(east, e1, e2, er, et)
 begin_step(5);
 track(west);
 WeldCorner90(west, w1, w2, wr, wt);
@@ -137,7 +137,7 @@ track(east);
 WeldCorner90(east, e1, e2, er, et);
 end_step(5);
 
-// step 6 of 9 (2 tracks, may run concurrently): WeldCorner90(west, w2, w3, wt, wl), WeldCorner90(east, e2, e3, et, el)
+// step 6 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w2, w3, wt, wl), WeldCorner90(east, e2, e3, et, el)
 begin_step(6);
 track(west);
 WeldCorner90(west, w2, w3, wt, wl);
@@ -145,22 +145,18 @@ track(east);
 WeldCorner90(east, e2, e3, et, el);
 end_step(6);
 
-// step 7 of 9 (2 tracks, may run concurrently): WeldCorner90(west, w3, w4, wl, wb), WeldCorner90(east, e4, e1, eb, er)
+// step 7 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w3, w4, wl, wb), WeldCorner90(east, e3, e4, el, eb)
 begin_step(7);
 track(west);
 WeldCorner90(west, w3, w4, wl, wb);
 track(east);
-WeldCorner90(east, e4, e1, eb, er);
+WeldCorner90(east, e3, e4, el, eb);
 end_step(7);
 
-// step 8 of 9: WeldCorner90(west, w4, w1, wb, wr)
+// step 8 of 8 (2 tracks, may run concurrently): WeldCorner90(west, w4, w1, wb, wr), WeldCorner90(east, e4, e1, eb, er)
 begin_step(8);
 track(west);
 WeldCorner90(west, w4, w1, wb, wr);
+track(east);
+WeldCorner90(east, e4, e1, eb, er);
 end_step(8);
-
-// step 9 of 9: WeldCorner90(west, e3, e4, el, eb)
-begin_step(9);
-track(west);
-WeldCorner90(west, e3, e4, el, eb);
-end_step(9);
