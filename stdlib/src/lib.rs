@@ -9,6 +9,7 @@ pub mod catalogue;
 pub mod check;
 pub mod codes;
 pub mod engine;
+pub mod geometry;
 pub mod lower;
 pub mod model_scene;
 pub mod names;

@@ -54,17 +54,17 @@ let right = object("right");
 
 // ---- plan: 3 steps ----
 
-// step 1 of 3: PickAndPlace(arm, tray, f1, left)
+// step 1 of 3: PickAndPlace(arm, tray, f2, left)
 begin_step(1);
-PickAndPlace(arm, tray, f1, left);
+PickAndPlace(arm, tray, f2, left);
 end_step(1);
 
-// step 2 of 3: PickAndPlace(arm, tray, f2, right)
+// step 2 of 3: PickAndPlace(arm, tray, f1, right)
 begin_step(2);
-PickAndPlace(arm, tray, f2, right);
+PickAndPlace(arm, tray, f1, right);
 end_step(2);
 
-// step 3 of 3: WeldButt(arm, left, right, f1, f2)
+// step 3 of 3: WeldButt(arm, left, right, f2, f1)
 begin_step(3);
-WeldButt(arm, left, right, f1, f2);
+WeldButt(arm, left, right, f2, f1);
 end_step(3);
