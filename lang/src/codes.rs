@@ -126,7 +126,7 @@ pub const SYNTAX: Section = Section {
         ),
         Code::error(
             "E0106",
-            r#"a closing bracket that does not match the innermost open one, or closes nothing (an extra closer is skipped, a wrong one read as the right one: one error per stray bracket, one for a run of closers with nothing open)."#,
+            r#"a closing bracket that does not match the innermost open one, or closes nothing (an extra closer is skipped, a wrong one read as the right one: one error per stray bracket, one for a run of closers with nothing open; past 200 in a file, one summary counts the rest)."#,
         ),
         Code::error(
             "E0107",

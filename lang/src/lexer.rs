@@ -162,6 +162,9 @@ pub fn lex(file: FileId, text: &str) -> Lexed<'_> {
         delimiter_trouble: None,
         misindented: None,
         stray: None,
+        lookahead_left: LOOKAHEAD_BUDGET,
+        bracket_errors: 0,
+        last_bracket_error: None,
         line_starts: std::iter::once(0)
             .chain(
                 text.bytes()
@@ -172,6 +175,22 @@ pub fn lex(file: FileId, text: &str) -> Lexed<'_> {
             .collect(),
     };
     lexer.run();
+    if lexer.bracket_errors > MAX_BRACKET_ERRORS
+        && let Some(last) = lexer.last_bracket_error
+    {
+        let more = lexer.bracket_errors - MAX_BRACKET_ERRORS;
+        lexer.diagnostics.push(
+            Diagnostic::error(
+                "E0106",
+                format!("{more} more unexpected or mismatched closing brackets"),
+                last,
+            )
+            .with_label("the last of them")
+            .with_hint(format!(
+                "only the first {MAX_BRACKET_ERRORS} are reported one by one; fix those first"
+            )),
+        );
+    }
     Lexed {
         tokens: lexer.tokens,
         diagnostics: lexer.diagnostics,
@@ -196,10 +215,23 @@ struct Lexer<'src> {
     /// The last closer-with-nothing-open error: its index, how many closers it covers, and
     /// the token count then (a token since ends the run).
     stray: Option<(usize, usize, usize)>,
+    /// What is left of `LOOKAHEAD_BUDGET`.
+    lookahead_left: usize,
+    /// Wrong closers seen (E0106), and where the last one was: past `MAX_BRACKET_ERRORS` they
+    /// are counted, not kept, so 400 KB of `)` cannot make 400,000 diagnostics.
+    bracket_errors: usize,
+    last_bracket_error: Option<Span>,
 }
 
 /// How far `mismatches_ahead` looks: a constant, so hostile input stays linear.
 const LOOKAHEAD: usize = 512;
+
+/// How many wrong-closer errors one file reports one by one; the rest become one summary.
+const MAX_BRACKET_ERRORS: usize = 200;
+
+/// How many bytes the lookahead may scan in one file, in all: a run of thousands of wrong
+/// closers would otherwise cost 1.5 KB of scanning each (28 KB of `)` took 17 s).
+const LOOKAHEAD_BUDGET: usize = 1 << 20;
 
 /// Whether every bracket token is closed by its own kind, in order.
 fn balanced(tokens: &[(Token<'_>, SimpleSpan)]) -> bool {
@@ -520,17 +552,29 @@ impl<'src> Lexer<'src> {
                 let matching = self.open.iter().rposition(|&(o, _)| closer_of(o) == byte);
                 // Three readings of the wrong closer; the one under which the next few KB
                 // nest best wins (ties in this order).
-                let kinds: Vec<u8> = self.open.iter().map(|&(o, _)| o).collect();
-                let drop_score = self.mismatches_ahead(&kinds);
-                let typo_score =
-                    self.mismatches_ahead(kinds.get(..kinds.len() - 1).unwrap_or_default());
-                let close_score = matching
-                    .map(|depth| self.mismatches_ahead(kinds.get(..depth).unwrap_or_default()));
+                let (drop_score, typo_score, close_score) = if self.lookahead_left >= 3 * LOOKAHEAD
+                {
+                    self.lookahead_left -= 3 * LOOKAHEAD;
+                    let kinds: Vec<u8> = self.open.iter().map(|&(o, _)| o).collect();
+                    let typo = kinds.get(..kinds.len() - 1).unwrap_or_default();
+                    (
+                        self.mismatches_ahead(&kinds),
+                        self.mismatches_ahead(typo),
+                        matching.map(|depth| {
+                            self.mismatches_ahead(kinds.get(..depth).unwrap_or_default())
+                        }),
+                    )
+                } else {
+                    // Past the budget (thousands of wrong closers): the plain reading,
+                    // close up to a matching opener if there is one, else drop the closer.
+                    // (A tie between closing and dropping goes to closing.)
+                    (0, 1, matching.map(|_| 0))
+                };
                 let best = drop_score
                     .min(typo_score)
                     .min(close_score.unwrap_or(usize::MAX));
                 if close_score != Some(best) && drop_score == best {
-                    self.diagnostics.push(
+                    self.bracket_error(
                         Diagnostic::error(
                             "E0106",
                             format!(
@@ -551,7 +595,7 @@ impl<'src> Lexer<'src> {
                     );
                     return;
                 }
-                self.diagnostics.push(
+                self.bracket_error(
                     Diagnostic::error(
                         "E0106",
                         format!(
@@ -602,7 +646,7 @@ impl<'src> Lexer<'src> {
                     self.stray = Some((i, n + 1, tokens));
                     return;
                 }
-                self.diagnostics.push(
+                self.bracket_error(
                     Diagnostic::error(
                         "E0106",
                         format!("unexpected closing `{}`: nothing is open", byte as char),
@@ -611,8 +655,18 @@ impl<'src> Lexer<'src> {
                     .with_label("no matching opening bracket")
                     .with_hint("remove it, or add the opening bracket it belongs to"),
                 );
-                self.stray = Some((self.diagnostics.len() - 1, 1, self.tokens.len()));
+                self.stray = (self.bracket_errors <= MAX_BRACKET_ERRORS)
+                    .then(|| (self.diagnostics.len() - 1, 1, self.tokens.len()));
             }
+        }
+    }
+
+    /// Keeps a wrong-closer error, unless `MAX_BRACKET_ERRORS` are kept already.
+    fn bracket_error(&mut self, d: Diagnostic) {
+        self.bracket_errors += 1;
+        self.last_bracket_error = Some(d.primary.span);
+        if self.bracket_errors <= MAX_BRACKET_ERRORS {
+            self.diagnostics.push(d);
         }
     }
 

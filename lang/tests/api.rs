@@ -196,6 +196,28 @@ fn very_deep_nesting_is_an_error_not_a_crash() {
     assert!(compiled.program.is_none());
 }
 
+/// Thousands of wrong closers inside open braces (a hostile-suite mutant: 446 KB of `)` took
+/// over 20 s and 330 MB): 200 reported one by one, the rest counted in one summary.
+#[test]
+fn a_flood_of_wrong_closers_is_summarised() {
+    let text = format!(
+        "problem p: cell {{ init {{ at(a, b){} ; }} }}",
+        ")".repeat(5_000)
+    );
+    let (_, compiled) = compile(&text);
+    let brackets: Vec<_> = compiled
+        .diagnostics
+        .iter()
+        .filter(|d| d.code == "E0106")
+        .collect();
+    assert_eq!(brackets.len(), 201, "200 and a summary");
+    let last = brackets.last().map(|d| d.message.as_str()).unwrap_or("");
+    assert!(
+        last.starts_with("4800 more unexpected or mismatched closing brackets"),
+        "{last}"
+    );
+}
+
 /// What every compile must satisfy, whatever the input.
 fn assert_sound(text: &str) {
     let (db, compiled) = compile(text);

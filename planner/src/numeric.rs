@@ -10,8 +10,8 @@ use lang::model::{Action, GroundAtom, ObjectId, Program};
 
 use crate::fxhash::FxHashSet as HashSet;
 
-/// The program with every derived fact added to `init` (facts already there are not repeated);
-/// borrowed unchanged when it has no rules.
+/// The program with the derived facts added to `init`, for every derived predicate of which
+/// `init` lists no fact; borrowed unchanged when it has no rules.
 pub fn with_derived(program: &Program) -> Cow<'_, Program> {
     if program.domain.rules.is_empty() {
         return Cow::Borrowed(program);
@@ -24,8 +24,15 @@ pub fn with_derived(program: &Program) -> Cow<'_, Program> {
         .iter()
         .map(|a| (a.pred.0, a.args.clone()))
         .collect();
+    // A predicate the problem lists facts of is the problem's own: its facts are used as
+    // written (lang warns, W0230, about any the geometry contradicts) and none are derived.
+    // So a cell that restricts which fasteners an arm may use (two_arms) keeps that choice.
+    let listed: HashSet<u32> = program.problem.init.iter().map(|a| a.pred.0).collect();
     let mut added: Vec<GroundAtom> = Vec::new();
     for rule in &program.domain.rules {
+        if listed.contains(&rule.pred.0) {
+            continue;
+        }
         let eval = RuleEval::new(rule, &program.domain, objects, &table);
         let domains: Vec<Vec<ObjectId>> = rule.params[..rule.head.min(rule.params.len())]
             .iter()
@@ -476,6 +483,27 @@ mod tests {
             .map(|a| program.fmt_atom(a.pred, &a.args))
             .collect();
         assert_eq!(facts, ["near(arm, a)", "near(arm, b)"]);
+    }
+
+    #[test]
+    fn a_predicate_listed_in_init_is_not_derived() {
+        let text = CELL.replace(
+            "goal { done(a); }",
+            "init { near(arm, c); } goal { done(a); }",
+        );
+        let program = compile(&text);
+        let derived = with_derived(&program);
+        let facts: Vec<String> = derived
+            .problem
+            .init
+            .iter()
+            .map(|a| program.fmt_atom(a.pred, &a.args))
+            .collect();
+        assert_eq!(
+            facts,
+            ["near(arm, c)"],
+            "the listed fact, as written, and nothing derived"
+        );
     }
 
     #[test]

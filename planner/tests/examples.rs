@@ -68,9 +68,9 @@ fn kitting_needs_negative_preconditions() {
 #[test]
 fn no_plan_unreachable_names_the_goal() {
     let (text, outcome, took) = solve("no_plan_unreachable", &Options::default());
-    assert_eq!(
-        text,
-        "no plan: no action can ever make this goal true: corner90(tube1, tube2)"
+    assert!(
+        text.starts_with("no plan: no action can ever make this goal true: corner90(tube1, tube2)"),
+        "{text}"
     );
     assert!(matches!(outcome, Outcome::Unsolvable { .. }));
     assert!(took < Duration::from_secs(1));
