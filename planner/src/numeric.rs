@@ -546,7 +546,9 @@ mod tests {
                 crate::render_why(&program, &task, &why),
                 crate::outcome_diagnostic(&program, &task, &why),
             ),
-            other => panic!("expected no plan, got {other:?}"),
+            other @ (crate::Outcome::Solved { .. } | crate::Outcome::LimitReached { .. }) => {
+                panic!("expected no plan, got {other:?}")
+            }
         }
     }
 
