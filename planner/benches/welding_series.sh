@@ -22,7 +22,7 @@ row() { # row K INPUT-LABEL FILES...
   local steps actions opt
   steps=$(grep -oE '^plan: [0-9]+ steps' "$OUT/out" | grep -oE '[0-9]+')
   actions=$(grep -oE '^plan: [0-9]+ steps, [0-9]+ actions' "$OUT/out" | grep -oE '[0-9]+ actions' | grep -oE '[0-9]+')
-  if grep -q '^plan:.*proven optimal' "$OUT/out"; then opt=yes; else opt=no; fi
+  if grep -q '^plan:.*the step count is proven optimal' "$OUT/out"; then opt=yes; else opt=no; fi
   [ -n "$steps" ] || { steps=—; actions=—; opt=—; }
   printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "$k" $((4 * k)) "$label" "$wall" $((kb / 1024)) "$steps" "$actions" "$opt" "$rc"
 }

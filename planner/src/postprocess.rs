@@ -326,6 +326,10 @@ fn neighbourhood(
             expanded[sid as usize] = true;
             succ.of(task, states.get(sid), &mut buf, work);
             for &o in &buf {
+                // Checked per successor: one state of a large task can have 10⁵ of them.
+                if states.len() >= room || work.left == 0 {
+                    break 'roots;
+                }
                 work.spend(work.words);
                 states.successor(task, sid, o, &mut scratch);
                 let (cid, new) = states.intern(&scratch);
