@@ -4,6 +4,10 @@
 //! and solves with the default engine (Graphplan within a budget, then FF).
 //! Run: `cargo bench -p planner --bench genframes`. The peer comparison is `compare.py`.
 
+/// The test helpers' prelude (the welding text and its attribute shapes).
+#[path = "../tests/support/mod.rs"]
+mod support;
+
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use planner::{Options, Outcome};
 use std::time::Duration;
@@ -16,16 +20,26 @@ fn frames(k: usize, goals: Option<usize>) -> String {
     ];
     let mut init = vec!["reach(arm0, tray0)".to_string()];
     let mut goal = Vec::new();
-    let sides = ["b", "r", "t", "l"];
+    // genframes.py's geometry: the welding prelude's derive rules read it.
+    let sides = [
+        ("b", -12.5, -150.0, 0),
+        ("r", 150.0, -12.5, 90),
+        ("t", 12.5, 150.0, 0),
+        ("l", -150.0, 12.5, 90),
+    ];
     for i in 0..k {
-        for s in sides {
-            objs.push(format!("f{i}{s}: fastener; t{i}{s}: tube;"));
+        let cx = i as f64 * 400.0;
+        for (s, dx, dy, angle) in sides {
+            objs.push(format!(
+                "f{i}{s}: fastener {{ at: [{}, {dy}], angle: {angle} }}; t{i}{s}: tube {{ length: 300, diameter: 25 }};",
+                cx + dx
+            ));
             init.push(format!(
                 "in(t{i}{s}, tray0), empty(f{i}{s}), reach(arm0, f{i}{s})"
             ));
         }
         for j in 0..4 {
-            let (a, b) = (sides[j], sides[(j + 1) % 4]);
+            let (a, b) = (sides[j].0, sides[(j + 1) % 4].0);
             init.push(format!("corner90_at(f{i}{a}, f{i}{b})"));
             goal.push(format!("corner90(t{i}{a}, t{i}{b})"));
         }
@@ -42,11 +56,7 @@ fn frames(k: usize, goals: Option<usize>) -> String {
 }
 
 fn program(src: &str) -> lang::model::Program {
-    let preludes = [lang::Prelude {
-        path: "std::welding",
-        text: include_str!("../../stdlib/src/prelude/welding.asm"),
-        attrs: &[],
-    }];
+    let preludes = support::preludes();
     let mut db = lang::SourceDb::new();
     let file = db.add("bench.asm", src);
     match lang::compile(&mut db, file, &preludes).program {

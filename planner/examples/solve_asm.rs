@@ -4,6 +4,10 @@
 //! WORK_IMPROVE, WORK_SAT and WORK_POSTPROCESS override the work budgets.
 //! A developer's tool for profiling the planner without the CLI.
 
+/// The test helpers' prelude (the welding text and its attribute shapes).
+#[path = "../tests/support/mod.rs"]
+mod support;
+
 use planner::{Engine, Options, Outcome};
 use std::time::Instant;
 
@@ -23,11 +27,7 @@ fn main() {
     };
     let optimal = args.iter().any(|a| a == "--optimal");
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let preludes = [lang::Prelude {
-        path: "std::welding",
-        text: include_str!("../../stdlib/src/prelude/welding.asm"),
-        attrs: &[],
-    }];
+    let preludes = support::preludes();
     let t0 = Instant::now();
     let mut db = lang::SourceDb::new();
     let file = db.add(path.clone(), text);

@@ -8,7 +8,7 @@ use crate::budget::Budget;
 use crate::relaxed::Relaxed;
 use crate::search::{best_first, hill_climb};
 use crate::task::{Fact, FactId, OpId, Operator, Task};
-use crate::vocab::Limit;
+use crate::vocab::{Limit, Structure};
 
 /// Groups of goal indices whose goal atoms are linked through shared objects, in goal order.
 pub(crate) fn goal_groups(task: &Task) -> Vec<Vec<FactId>> {
@@ -100,7 +100,21 @@ pub(crate) fn plan_by_groups(
             }
             goals.extend(threatened);
         };
+        // The sub-task and its tables live beside the whole task's.
+        let sub_ops = rel_ops
+            .len()
+            .saturating_mul(std::mem::size_of::<Operator>() + 96);
+        budget.check_memory(
+            Structure::HeuristicTables,
+            Relaxed::bytes(task).saturating_add(sub_ops.saturating_mul(2)),
+        )?;
         let (sub, back) = subtask(task, &rel_ops, &goals, &state);
+        budget.check_memory(
+            Structure::HeuristicTables,
+            Relaxed::bytes(task)
+                .saturating_add(sub.bytes())
+                .saturating_add(Relaxed::bytes(&sub)),
+        )?;
         let mut h = Relaxed::new(&sub);
         let mut start = BitSet::new(sub.facts.len());
         for f in &sub.init {

@@ -73,13 +73,31 @@ pub struct BitMatrix {
     words: Vec<u64>,
 }
 
+/// `n` zero words, or `None` when the allocator refuses them (never an abort).
+pub fn try_zeroed(n: usize) -> Option<Vec<u64>> {
+    let mut v: Vec<u64> = Vec::new();
+    v.try_reserve_exact(n).ok()?;
+    v.resize(n, 0);
+    Some(v)
+}
+
 impl BitMatrix {
+    #[cfg(test)]
     pub fn new(n: usize) -> BitMatrix {
+        BitMatrix::try_new(n).unwrap_or(BitMatrix {
+            row_words: 0,
+            words: Vec::new(),
+        })
+    }
+
+    /// The empty `n × n` matrix, or `None` when its memory cannot be had.
+    pub fn try_new(n: usize) -> Option<BitMatrix> {
         let row_words = n.div_ceil(64);
-        BitMatrix {
+        let len = row_words.checked_mul(row_words)?.checked_mul(64)?;
+        Some(BitMatrix {
             row_words,
-            words: vec![0; row_words * row_words * 64],
-        }
+            words: try_zeroed(len)?,
+        })
     }
 
     pub fn bytes(&self) -> usize {
@@ -111,10 +129,14 @@ impl BitMatrix {
 
     /// `base | fresh | freshᵀ` where `base` is symmetric: `fresh` loses its bits already in
     /// `base` first (in place), so only new bits go through the 64×64 block transposes.
-    pub fn symmetric_union(base: &BitMatrix, fresh: &mut BitMatrix) -> BitMatrix {
+    /// `None` when the result's memory cannot be had.
+    pub fn symmetric_union(base: &BitMatrix, fresh: &mut BitMatrix) -> Option<BitMatrix> {
         let rw = base.row_words;
-        let mut nonzero = vec![false; rw * rw];
-        let mut words: Vec<u64> = Vec::with_capacity(base.words.len());
+        let mut nonzero: Vec<bool> = Vec::new();
+        nonzero.try_reserve_exact(rw * rw).ok()?;
+        nonzero.resize(rw * rw, false);
+        let mut words: Vec<u64> = Vec::new();
+        words.try_reserve_exact(base.words.len()).ok()?;
         for (i, (f, s)) in fresh.words.iter_mut().zip(&base.words).enumerate() {
             *f &= !s;
             if *f != 0 {
@@ -147,7 +169,7 @@ impl BitMatrix {
                 }
             }
         }
-        out
+        Some(out)
     }
 }
 
@@ -179,7 +201,9 @@ mod tests {
         for &(i, j) in &pairs {
             m.set(i, j);
         }
-        let s = BitMatrix::symmetric_union(&BitMatrix::new(130), &mut m);
+        let Some(s) = BitMatrix::symmetric_union(&BitMatrix::new(130), &mut m) else {
+            panic!("130 × 130 bits are there to have");
+        };
         for &(i, j) in &pairs {
             assert!(s.get(i, j) && s.get(j, i), "({i},{j})");
         }

@@ -70,9 +70,6 @@ impl Budget {
     /// Fails with `Limit::Memory` when `what`, at `bytes`, would take the total past the bound.
     pub fn check_memory(&self, what: Structure, bytes: usize) -> Result<(), Limit> {
         let total = self.base_bytes.saturating_add(bytes);
-        if total > self.peak.get() {
-            self.peak.set(total);
-        }
         if total > self.max_bytes {
             return Err(Limit::Memory {
                 budget: self.max_bytes,
@@ -80,7 +77,24 @@ impl Budget {
                 what,
             });
         }
+        // Only sizes that were allowed: the peak is what was built.
+        if total > self.peak.get() {
+            self.peak.set(total);
+        }
         Ok(())
+    }
+
+    /// The limit to report when the allocator refused `bytes` for `what` although the budget
+    /// allowed them (the machine has less free memory than the budget assumed).
+    pub fn refused(&self, what: Structure, bytes: usize) -> Limit {
+        Limit::Memory {
+            budget: self.max_bytes,
+            needed: self
+                .base_bytes
+                .saturating_add(bytes)
+                .max(self.max_bytes.saturating_add(1)),
+            what,
+        }
     }
 
     /// Counts `n` search nodes; past the work budget, `Limit::Work`.
@@ -93,7 +107,7 @@ impl Budget {
         }
     }
 
-    /// The largest total size checked so far.
+    /// The largest total size allowed so far.
     pub fn peak_bytes(&self) -> usize {
         self.peak.get()
     }

@@ -3,7 +3,7 @@
 //! Knows nothing of terminals or JSON; the root prints what this returns.
 
 use crate::task::{FactId, Plan, Task};
-use crate::vocab::{Limit, Stats, Why};
+use crate::vocab::{Limit, Stats, Structure, Why};
 use lang::Diagnostic;
 use lang::model::Program;
 
@@ -210,6 +210,16 @@ fn mib(bytes: usize) -> f64 {
     bytes as f64 / (1 << 20) as f64
 }
 
+/// A size for people: MiB below 10 GiB, GiB above.
+pub fn human_bytes(bytes: usize) -> String {
+    let mib = bytes as f64 / (1u64 << 20) as f64;
+    if mib < 10.0 * 1024.0 {
+        format!("{mib:.1} MiB")
+    } else {
+        format!("{:.1} GiB", mib / 1024.0)
+    }
+}
+
 /// Which limit stopped the search and how far it got, in one sentence (the root adds how to
 /// raise the limit).
 pub fn limit_progress(limit: &Limit, stats: &Stats) -> String {
@@ -220,12 +230,19 @@ pub fn limit_progress(limit: &Limit, stats: &Stats) -> String {
             budget,
             needed,
             what,
-        } => format!(
-            "memory budget of {:.0} MiB reached: {} would need {:.1} MiB in all",
-            mib(*budget),
-            what.name(),
-            mib(*needed)
-        ),
+        } => {
+            let (at, of) = if let Structure::PlanningGraph { level } = what {
+                (format!(" at level {level}"), " of mutex matrices")
+            } else {
+                (String::new(), "")
+            };
+            format!(
+                "{}{at} would take {}{of} in all; the memory budget is {}",
+                what.name(),
+                human_bytes(*needed),
+                human_bytes(*budget)
+            )
+        }
         Limit::Cancelled => "cancelled".to_string(),
         Limit::Work { nodes } => format!("work budget of {nodes} search nodes spent"),
         Limit::EngineFault => {

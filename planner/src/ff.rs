@@ -10,7 +10,7 @@ use crate::pack::pack;
 use crate::relaxed::Relaxed;
 use crate::search::{best_first, hill_climb};
 use crate::task::Task;
-use crate::vocab::{Engine, Options, Outcome, Stats, Why, limit, solved, unsolvable};
+use crate::vocab::{Engine, Options, Outcome, Stats, Structure, Why, limit, solved, unsolvable};
 use std::time::Instant;
 
 /// The fewest heuristic evaluations worth a whole-task attempt after the goal agenda.
@@ -19,6 +19,12 @@ const WHOLE_TASK_MIN_EVALS: u64 = 1000;
 /// Runs the goal agenda, else enforced hill climbing, then greedy best-first search.
 pub(crate) fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> Outcome {
     let t0 = Instant::now();
+    if let Err(l) = budget.check_memory(Structure::HeuristicTables, Relaxed::bytes(task)) {
+        stats
+            .attempts
+            .push((Engine::Ff, "stopped before building its tables".into()));
+        return limit(l, stats);
+    }
     let mut h = Relaxed::new(task);
     let start = {
         let mut s = BitSet::new(task.facts.len());

@@ -76,12 +76,19 @@ impl<'t> Graph<'t> {
     /// Level 0, once its size and that of the first extension are known to fit the budget.
     pub fn new(task: &'t Task, budget: &Budget) -> Result<Graph<'t>, Limit> {
         let n = task.facts.len();
+        // Level 0, and level 1 as `build_to` makes it: the new level, the witness matrix and
+        // the union's working copy.
         budget.check_memory(
-            Structure::PlanningGraph,
+            Structure::PlanningGraph { level: 1 },
             Graph::bytes_per_level(n).saturating_mul(4),
         )?;
         let mut facts = BitSet::new(n);
-        let mut nonmutex = BitMatrix::new(n);
+        let mut nonmutex = BitMatrix::try_new(n).ok_or_else(|| {
+            budget.refused(
+                Structure::PlanningGraph { level: 0 },
+                Graph::bytes_per_level(n),
+            )
+        })?;
         let mut fact_level = vec![u32::MAX; n];
         for f in &task.init {
             facts.insert(f.idx());
@@ -227,7 +234,9 @@ impl<'t> Graph<'t> {
                 0
             };
             budget.check_memory(
-                Structure::PlanningGraph,
+                Structure::PlanningGraph {
+                    level: self.levels.len(),
+                },
                 self.bytes()
                     .saturating_add(self.level_bytes().saturating_mul(3))
                     .saturating_add(compat)
@@ -261,7 +270,12 @@ impl<'t> Graph<'t> {
             }
         }
         // Witnesses of non-mutex pairs: an operator with the no-ops it is compatible with.
-        let mut witness = BitMatrix::new(n);
+        let wanted = self
+            .bytes()
+            .saturating_add(Graph::bytes_per_level(n).saturating_mul(2));
+        let refused =
+            |budget: &Budget| budget.refused(Structure::PlanningGraph { level: i + 1 }, wanted);
+        let mut witness = BitMatrix::try_new(n).ok_or_else(|| refused(budget))?;
         let mut compat: Vec<BitSet> = Vec::with_capacity(self.available.len());
         let mut facts = prev.facts.clone();
         for (k, &o) in self.available.iter().enumerate() {
@@ -335,7 +349,8 @@ impl<'t> Graph<'t> {
                 }
             }
         }
-        let mut nonmutex = BitMatrix::symmetric_union(&prev.nonmutex, &mut witness);
+        let mut nonmutex = BitMatrix::symmetric_union(&prev.nonmutex, &mut witness)
+            .ok_or_else(|| refused(budget))?;
         drop(witness);
         for f in facts.iter() {
             nonmutex.set(f, f);

@@ -71,7 +71,7 @@ pub(crate) fn levels(
             return Err(l);
         }
     };
-    let mut bound = bound.unwrap_or_else(|| ResourceBound::new(task));
+    let mut bound = bound.unwrap_or_else(|| ResourceBound::new(task, budget));
     let lb = bound.bound(&task.goal);
     stats.bounds.raise(lb, BoundSource::ResourceLandmarks);
     stats.phase("landmarks", t0);

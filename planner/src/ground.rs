@@ -391,7 +391,11 @@ fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<T
             }
             drop(base);
             ground_check(budget, raw.len() + found.len(), atoms.list.len())?;
-            for args in found {
+            for (k, args) in found.into_iter().enumerate() {
+                // Interning a million operators' atoms takes seconds: the clock, now and then.
+                if k % 4096 == 4095 {
+                    ground_check(budget, raw.len(), atoms.list.len())?;
+                }
                 let mut op = RawOp {
                     action: action_id,
                     args: args.clone(),
@@ -429,7 +433,7 @@ fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<T
         }
     }
     ground_check(budget, raw.len(), atoms.list.len())?;
-    Ok(compile(program, &atoms, &raw, &init_atoms, &fluent))
+    compile(program, &atoms, &raw, &init_atoms, &fluent, budget)
 }
 
 fn ground_args(terms: &[Term], args: &[ObjectId]) -> Vec<ObjectId> {
@@ -470,7 +474,18 @@ fn compile(
     raw: &[RawOp],
     init_atoms: &[AtomId],
     fluent: &[bool],
-) -> Task {
+    budget: &Budget,
+) -> Result<Task, GroundError> {
+    // Compiling two million operators takes seconds too: the clock every 64k of them.
+    let tick = |i: usize| -> Result<(), GroundError> {
+        if i % 65536 == 65535 {
+            budget.check().map_err(|limit| GroundError::Limit {
+                limit,
+                ops: raw.len(),
+            })?;
+        }
+        Ok(())
+    };
     let prob = &program.problem;
     let dom = &program.domain;
     let n_atoms = atoms.list.len();
@@ -538,6 +553,7 @@ fn compile(
     let neg_of = |a: AtomId| neg_slot.get(&a).map(|s| n_atoms as u32 + s);
     let mut ops: Vec<StripsOp> = Vec::with_capacity(raw.len());
     for (ri, op) in raw.iter().enumerate() {
+        tick(ri)?;
         let mut pre: Vec<u32> = op.pre.clone();
         pre.extend(op.neg_pre.iter().filter_map(|&a| neg_of(a)));
         let add_set: &[AtomId] = &op.add;
@@ -590,6 +606,7 @@ fn compile(
             }
         }
         let Some(o) = ready.pop() else { break };
+        tick(o)?;
         if op_reached[o] {
             continue;
         }
@@ -674,6 +691,7 @@ fn compile(
     };
     let mut task_ops: Vec<Operator> = Vec::new();
     for (oi, (ri, pre, add, del)) in ops.iter().enumerate() {
+        tick(oi)?;
         if !op_relevant[oi] {
             continue;
         }
@@ -704,11 +722,11 @@ fn compile(
             goal_src.push(gi);
         }
     }
-    Task {
+    Ok(Task {
         facts,
         ops: task_ops,
         init: map(&init_old),
         goal,
         goal_src,
-    }
+    })
 }

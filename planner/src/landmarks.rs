@@ -4,7 +4,9 @@
 //! aligned preconditions; each fact learns which of them it needs by a decremental
 //! reachability test with the landmark removed. Knows nothing of the graph or the search.
 
+use crate::budget::Budget;
 use crate::task::{FactId, Task};
+use crate::vocab::Structure;
 use std::collections::HashSet;
 
 /// Per-fact resource landmarks, and the bound they give on any goal set.
@@ -24,9 +26,37 @@ const MAX_CANDIDATES: usize = 50_000;
 const MAX_WORK: usize = 80_000_000;
 
 impl ResourceBound {
-    /// Computes the landmarks of `task`. Always succeeds; on large tasks it may find fewer.
-    pub fn new(task: &Task) -> ResourceBound {
+    /// No landmarks: the bound is 0 on every goal set.
+    fn none(task: &Task) -> ResourceBound {
+        ResourceBound {
+            fact_lms: vec![Vec::new(); task.facts.len()],
+            lm_resource: Vec::new(),
+            n_resources: 0,
+            mark: Vec::new(),
+            stamp: 0,
+            counts: Vec::new(),
+        }
+    }
+
+    /// Computes the landmarks of `task`. Always succeeds; on large tasks it may find fewer,
+    /// and none when its tables would not fit the memory budget (its candidate sets are
+    /// capped to a quarter of what is left of it).
+    pub fn new(task: &Task, budget: &Budget) -> ResourceBound {
         let n_facts = task.facts.len();
+        let adds: usize = task.ops.iter().map(|o| o.add.len() + o.pre.len()).sum();
+        // Per fact: achievers, users, the fact's landmarks (24 each), marks and counts;
+        // per operator: marks; the lists' entries.
+        let fixed = n_facts
+            .saturating_mul(3 * 24 + 16)
+            .saturating_add(task.ops.len().saturating_mul(8))
+            .saturating_add(adds.saturating_mul(4));
+        if budget.check_memory(Structure::Landmarks, fixed).is_err() {
+            return ResourceBound::none(task);
+        }
+        let left = budget
+            .max_bytes
+            .saturating_sub(budget.base_bytes.saturating_add(fixed));
+        let max_work = MAX_WORK.min(left / 4 / 4);
         let mut init = vec![false; n_facts];
         for f in &task.init {
             init[f.idx()] = true;
@@ -48,7 +78,7 @@ impl ResourceBound {
         }
         let mut next = 0usize;
         let mut work = 0usize;
-        while next < cands.len() && cands.len() < MAX_CANDIDATES && work < MAX_WORK {
+        while next < cands.len() && cands.len() < MAX_CANDIDATES && work < max_work {
             let l = cands[next].clone();
             next += 1;
             let Some(&first) = l.first() else { continue };

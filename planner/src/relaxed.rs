@@ -33,6 +33,17 @@ pub struct Eval {
 const INF: u32 = u32::MAX;
 
 impl<'t> Relaxed<'t> {
+    /// Bytes the tables of `new(task)` take (before any evaluation's scratch lists).
+    pub fn bytes(task: &Task) -> usize {
+        let n = task.facts.len();
+        let pres: usize = task.ops.iter().map(|o| o.pre.len()).sum();
+        // Per fact: a user list (24 + its header), layer, supporter, needed, goal mark;
+        // per operator: missing count and plan mark; the user lists' entries.
+        n.saturating_mul(24 + 16 + 4 + 4 + 2)
+            .saturating_add(task.ops.len().saturating_mul(4 + 1))
+            .saturating_add(pres.saturating_mul(4))
+    }
+
     pub fn new(task: &'t Task) -> Relaxed<'t> {
         let n = task.facts.len();
         let mut users: Vec<Vec<u32>> = vec![Vec::new(); n];

@@ -133,7 +133,7 @@ fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> 
         return crate::sat::run(task, opts, budget, stats);
     }
     let t0 = Instant::now();
-    let mut bound = ResourceBound::new(task);
+    let mut bound = ResourceBound::new(task, budget);
     stats
         .bounds
         .raise(bound.bound(&task.goal), BoundSource::ResourceLandmarks);

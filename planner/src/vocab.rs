@@ -138,24 +138,30 @@ impl Clock {
 pub enum Structure {
     /// The grounded operator table.
     Operators,
-    /// The planning graph's fact-mutex matrices.
-    PlanningGraph,
+    /// The planning graph's fact-mutex matrices, when building fact level `level`.
+    PlanningGraph { level: usize },
     /// Graphplan's memo of failing goal sets.
     Memo,
     /// States stored by a forward search (FF's best-first search, BFS).
     SearchStates,
     /// Clauses of a SAT encoding.
     SatClauses,
+    /// FF's relaxed planning tables (per fact and operator), and the goal agenda's sub-tasks.
+    HeuristicTables,
+    /// The landmark analysis's candidate sets.
+    Landmarks,
 }
 
 impl Structure {
     pub fn name(self) -> &'static str {
         match self {
             Structure::Operators => "the grounded operator table",
-            Structure::PlanningGraph => "the planning graph",
+            Structure::PlanningGraph { .. } => "the planning graph",
             Structure::Memo => "the memo of failing goal sets",
             Structure::SearchStates => "the search's stored states",
             Structure::SatClauses => "the SAT encoding",
+            Structure::HeuristicTables => "FF's relaxed planning tables",
+            Structure::Landmarks => "the landmark analysis",
         }
     }
 }

@@ -243,7 +243,7 @@ fn a_raised_cancel_flag_stops_the_search() {
 
 #[test]
 fn a_tiny_timeout_is_a_time_limit_on_a_big_problem() {
-    let program = support::compile(&frames(6));
+    let program = support::compile(&support::frames(6));
     let task = planner::ground(&program).unwrap();
     let out = planner::solve(
         &task,
@@ -309,38 +309,11 @@ fn validate_rejects_broken_plans() {
     ));
 }
 
-/// K square frames for one robot, as genframes.py writes them.
-pub fn frames(k: usize) -> String {
-    let mut objs = vec!["arm: robot;".to_string(), "tray: container;".to_string()];
-    let mut init = vec!["reach(arm, tray)".to_string()];
-    let mut goal = Vec::new();
-    for i in 0..k {
-        let sides = ["b", "r", "t", "l"];
-        for s in sides {
-            objs.push(format!("f{i}{s}: fastener; t{i}{s}: tube;"));
-            init.push(format!(
-                "in(t{i}{s}, tray), empty(f{i}{s}), reach(arm, f{i}{s})"
-            ));
-        }
-        for j in 0..4 {
-            let (a, b) = (sides[j], sides[(j + 1) % 4]);
-            init.push(format!("corner90_at(f{i}{a}, f{i}{b})"));
-            goal.push(format!("corner90(t{i}{a}, t{i}{b})"));
-        }
-    }
-    format!(
-        "use std::welding;\nproblem p: welding {{\n objects {{ {} }}\n init {{ {}; }}\n goal {{ {}; }}\n}}\n",
-        objs.join(" "),
-        init.join(", "),
-        goal.join(", ")
-    )
-}
-
 #[test]
 fn frames_need_eight_steps_each_and_graphplan_proves_it() {
     for k in [1, 2, 3] {
         let out = support::check_plan_program(
-            &support::compile(&frames(k)),
+            &support::compile(&support::frames(k)),
             &Options {
                 optimal: true,
                 ..graphplan()
@@ -359,7 +332,7 @@ fn frames_need_eight_steps_each_and_graphplan_proves_it() {
 
 #[test]
 fn the_same_problem_gives_the_same_plan_text() {
-    let a = support::check_plan(&frames(2));
-    let b = support::check_plan(&frames(2));
+    let a = support::check_plan(&support::frames(2));
+    let b = support::check_plan(&support::frames(2));
     assert_eq!(a, b);
 }

@@ -47,7 +47,7 @@ fn a_graph_past_the_budget_stops_graphplan_with_its_size() {
                 Limit::Memory {
                     budget,
                     needed,
-                    what: Structure::PlanningGraph,
+                    what: Structure::PlanningGraph { .. },
                 },
             ..
         } => {
@@ -93,7 +93,7 @@ fn optimal_on_a_graph_past_the_budget_is_a_memory_limit_not_an_abort() {
             out,
             Outcome::LimitReached {
                 limit: Limit::Memory {
-                    what: Structure::PlanningGraph,
+                    what: Structure::PlanningGraph { .. },
                     ..
                 },
                 ..
@@ -117,7 +117,7 @@ fn the_memo_is_counted() {
             stats,
         } => {
             assert!(needed > budget);
-            assert!(stats.peak_bytes > budget);
+            assert!(stats.peak_bytes <= budget, "the peak is what was allowed");
         }
         other => panic!("{other:?}"),
     }
@@ -125,7 +125,7 @@ fn the_memo_is_counted() {
 
 #[test]
 fn grounding_counts_its_table_and_watches_the_clock() {
-    let program = support::compile(&frames(30));
+    let program = support::compile(&support::frames(30));
     let tight = ground_with(
         &program,
         &Options {
@@ -197,8 +197,8 @@ fn the_largest_timeout_is_accepted() {
 #[test]
 fn a_slowed_clock_changes_no_answer() {
     let mut tasks: Vec<Task> = vec![
-        planner::ground(&support::compile(&frames(2))).unwrap(),
-        planner::ground(&support::compile(&frames(6))).unwrap(),
+        planner::ground(&support::compile(&support::frames(2))).unwrap(),
+        planner::ground(&support::compile(&support::frames(6))).unwrap(),
         planner::ground(&gripper(4)).unwrap(),
         planner::ground(&support::example("two_arms")).unwrap(),
         // Three goals that cannot hold together: the explanation is minimised.
@@ -269,7 +269,7 @@ fn a_slowed_clock_changes_no_answer() {
 fn bounds_that_meet_make_an_answer_optimal() {
     // One arm, 2 frames: FF's 16 steps meet the resource-landmark bound, so `auto` stops
     // there without any step-optimal search.
-    let task = planner::ground(&support::compile(&frames(2))).unwrap();
+    let task = planner::ground(&support::compile(&support::frames(2))).unwrap();
     let out = planner::solve(&task, &Options::default());
     match &out {
         Outcome::Solved {
@@ -285,32 +285,6 @@ fn bounds_that_meet_make_an_answer_optimal() {
         }
         other => panic!("{other:?}"),
     }
-}
-
-pub fn frames(k: usize) -> String {
-    let mut objs = vec!["arm: robot;".to_string(), "tray: container;".to_string()];
-    let mut init = vec!["reach(arm, tray)".to_string()];
-    let mut goal = Vec::new();
-    for i in 0..k {
-        let sides = ["b", "r", "t", "l"];
-        for s in sides {
-            objs.push(format!("f{i}{s}: fastener; t{i}{s}: tube;"));
-            init.push(format!(
-                "in(t{i}{s}, tray), empty(f{i}{s}), reach(arm, f{i}{s})"
-            ));
-        }
-        for j in 0..4 {
-            let (a, b) = (sides[j], sides[(j + 1) % 4]);
-            init.push(format!("corner90_at(f{i}{a}, f{i}{b})"));
-            goal.push(format!("corner90(t{i}{a}, t{i}{b})"));
-        }
-    }
-    format!(
-        "use std::welding;\nproblem p: welding {{\n objects {{ {} }}\n init {{ {}; }}\n goal {{ {}; }}\n}}\n",
-        objs.join(" "),
-        init.join(", "),
-        goal.join(", ")
-    )
 }
 
 /// Gripper with `n` balls in PDDL (two rooms, two grippers), read by `lang::pddl`.
@@ -343,4 +317,21 @@ fn gripper(n: usize) -> lang::model::Program {
         Some(p) => p,
         None => panic!("{}", lang::render_text(&db, &diags, false)),
     }
+}
+
+#[test]
+fn the_memory_limit_names_the_graph_level_its_size_and_the_budget() {
+    let task = wide(200_000);
+    let out = planner::solve(&task, &with(Engine::Graphplan, 64));
+    let Outcome::LimitReached { limit, stats } = &out else {
+        panic!("{out:?}");
+    };
+    let text = planner::limit_progress(limit, stats);
+    assert!(
+        text.starts_with("the planning graph at level 1 would take ")
+            && text.contains(" GiB of mutex matrices in all; the memory budget is 64.0 MiB"),
+        "{text}"
+    );
+    // What was allowed is what the statistics call the peak: never more than the budget.
+    assert!(stats.peak_bytes <= 64 << 20, "{}", stats.peak_bytes);
 }

@@ -42,13 +42,17 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
     let mut graph = match Graph::new(task, budget) {
         Ok(g) => g,
         Err(l) => {
-            stats
-                .attempts
-                .push((Engine::Sat, format!("planning graph would not fit: {l:?}")));
+            stats.attempts.push((
+                Engine::Sat,
+                format!(
+                    "stopped: {}",
+                    crate::explain::limit_progress(&l, &Stats::default())
+                ),
+            ));
             return fallback(upper, opts, l, stats);
         }
     };
-    let landmarks = ResourceBound::new(task).bound(&task.goal);
+    let landmarks = ResourceBound::new(task, budget).bound(&task.goal);
     stats
         .bounds
         .raise(landmarks, BoundSource::ResourceLandmarks);
@@ -136,7 +140,10 @@ pub fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> O
         Err(l) => {
             stats.attempts.push((
                 Engine::Sat,
-                format!("stopped at horizon {k} ({spent} conflicts): {l:?}"),
+                format!(
+                    "stopped at horizon {k} ({spent} conflicts): {}",
+                    crate::explain::limit_progress(&l, &Stats::default())
+                ),
             ));
             fallback(upper, opts, l, stats)
         }

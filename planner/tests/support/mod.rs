@@ -9,11 +9,76 @@ use planner::{Fact, FactId, Operator, Options, Outcome, Task};
 
 pub const WELDING: &str = include_str!("../../../stdlib/src/prelude/welding.asm");
 
+/// A copy of stdlib's `WELDING_ATTRS` (the planner cannot depend on stdlib): the attribute
+/// shapes the prelude's derive rules read.
+pub const WELDING_ATTRS: &[lang::AttrRule] = &[
+    lang::AttrRule {
+        ty: "robot",
+        name: "base",
+        shape: lang::AttrShape::List(2),
+        doc: "where the arm stands on the floor plan, [x, y] mm",
+    },
+    lang::AttrRule {
+        ty: "robot",
+        name: "reach",
+        shape: lang::AttrShape::Number,
+        doc: "how far the arm reaches from its base, mm",
+    },
+    lang::AttrRule {
+        ty: "container",
+        name: "at",
+        shape: lang::AttrShape::List(2),
+        doc: "centre of the container on the table, [x, y] mm",
+    },
+    lang::AttrRule {
+        ty: "fastener",
+        name: "at",
+        shape: lang::AttrShape::List(2),
+        doc: "centre of the clamp, [x, y] mm",
+    },
+    lang::AttrRule {
+        ty: "fastener",
+        name: "angle",
+        shape: lang::AttrShape::Number,
+        doc: "direction of the tube it holds, degrees from the x axis",
+    },
+    lang::AttrRule {
+        ty: "tube",
+        name: "length",
+        shape: lang::AttrShape::Number,
+        doc: "the tube's length, mm",
+    },
+    lang::AttrRule {
+        ty: "tube",
+        name: "diameter",
+        shape: lang::AttrShape::Number,
+        doc: "the tube's outer diameter, mm",
+    },
+    lang::AttrRule {
+        ty: "robot",
+        name: "payload",
+        shape: lang::AttrShape::Number,
+        doc: "the heaviest load the arm may carry, kg (default 6, a KUKA KR 6 R900's rated payload)",
+    },
+    lang::AttrRule {
+        ty: "tube",
+        name: "wall",
+        shape: lang::AttrShape::Number,
+        doc: "the tube's wall thickness, mm (default 2)",
+    },
+    lang::AttrRule {
+        ty: "tube",
+        name: "density",
+        shape: lang::AttrShape::Number,
+        doc: "the tube material's density, kg/m³ (default 7850, steel)",
+    },
+];
+
 pub fn preludes() -> [lang::Prelude; 1] {
     [lang::Prelude {
         path: "std::welding",
         text: WELDING,
-        attrs: &[],
+        attrs: WELDING_ATTRS,
     }]
 }
 
@@ -131,4 +196,52 @@ impl TaskBuilder {
     pub fn build(self) -> Task {
         self.task
     }
+}
+
+/// K square frames for one robot, as genframes.py writes them (with the geometry the welding
+/// prelude's derive rules read: the hand-written `reach` and `corner90_at` facts agree with it).
+pub fn frames(k: usize) -> String {
+    frames_goals(k, None)
+}
+
+/// `frames(k)` keeping the first `goals` goals.
+pub fn frames_goals(k: usize, goals: Option<usize>) -> String {
+    let mut objs = vec![
+        "arm: robot { base: [0, -450], reach: 100000 };".to_string(),
+        "tray: container { at: [-350, 400] };".to_string(),
+    ];
+    let mut init = vec!["reach(arm, tray)".to_string()];
+    let mut goal = Vec::new();
+    let sides = [
+        ("b", -12.5, -150.0, 0),
+        ("r", 150.0, -12.5, 90),
+        ("t", 12.5, 150.0, 0),
+        ("l", -150.0, 12.5, 90),
+    ];
+    for i in 0..k {
+        let cx = i as f64 * 400.0;
+        for (s, dx, dy, angle) in sides {
+            objs.push(format!(
+                "f{i}{s}: fastener {{ at: [{}, {dy}], angle: {angle} }}; t{i}{s}: tube {{ length: 300, diameter: 25 }};",
+                cx + dx
+            ));
+            init.push(format!(
+                "in(t{i}{s}, tray), empty(f{i}{s}), reach(arm, f{i}{s})"
+            ));
+        }
+        for j in 0..4 {
+            let (a, b) = (sides[j].0, sides[(j + 1) % 4].0);
+            init.push(format!("corner90_at(f{i}{a}, f{i}{b})"));
+            goal.push(format!("corner90(t{i}{a}, t{i}{b})"));
+        }
+    }
+    if let Some(n) = goals {
+        goal.truncate(n);
+    }
+    format!(
+        "use std::welding;\nproblem p: welding {{\n objects {{ {} }}\n init {{ {}; }}\n goal {{ {}; }}\n}}\n",
+        objs.join(" "),
+        init.join(", "),
+        goal.join(", ")
+    )
 }
