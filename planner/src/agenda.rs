@@ -71,6 +71,7 @@ pub(crate) fn plan_by_groups(
     }
     let mut plan: Vec<OpId> = Vec::new();
     let mut done: Vec<FactId> = Vec::new();
+    let mut is_done = vec![false; n];
     let mut fact_mark = vec![false; n];
     let mut op_mark = vec![false; task.ops.len()];
     let mut evals = 0u64;
@@ -82,19 +83,23 @@ pub(crate) fn plan_by_groups(
             .filter(|g| !state.contains(g.idx()))
             .collect();
         if goals.is_empty() {
+            for g in group {
+                is_done[g.idx()] = true;
+            }
             done.extend(group.iter().copied());
             continue;
         }
-        // Relevant operators, growing the goals by earlier goals they could delete.
+        // Relevant operators, growing the goals by earlier goals they could delete (looked up
+        // from the operators' deletes: the goals done so far can be thousands).
         let rel_ops = loop {
             let ops = relevant(&goals, &achievers, task, &mut fact_mark, &mut op_mark);
-            let threatened: Vec<FactId> = done
+            let mut threatened: Vec<FactId> = ops
                 .iter()
-                .copied()
-                .filter(|g| {
-                    !goals.contains(g) && ops.iter().any(|&o| task.ops[o as usize].del.contains(g))
-                })
+                .flat_map(|&o| task.ops[o as usize].del.iter().copied())
+                .filter(|g| is_done[g.idx()] && !goals.contains(g))
                 .collect();
+            threatened.sort_unstable();
+            threatened.dedup();
             if threatened.is_empty() {
                 break ops;
             }
@@ -128,8 +133,17 @@ pub(crate) fn plan_by_groups(
         let Some(seq) = found else { return Ok(None) };
         for o in seq {
             let full = OpId(back[o.idx()]);
-            state = crate::task::apply(task, &state, &[full]);
+            let op = task.op(full);
+            for d in &op.del {
+                state.remove(d.idx());
+            }
+            for a in &op.add {
+                state.insert(a.idx());
+            }
             plan.push(full);
+        }
+        for g in group {
+            is_done[g.idx()] = true;
         }
         done.extend(group.iter().copied());
     }
@@ -228,6 +242,7 @@ fn subtask(task: &Task, ops: &[u32], goals: &[FactId], state: &BitSet) -> (Task,
             init,
             goal,
             goal_src: Vec::new(),
+            partial: false,
         },
         ops.to_vec(),
     )

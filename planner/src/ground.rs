@@ -7,7 +7,7 @@ use crate::budget::Budget;
 use crate::fxhash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::join::{AtomTable, EqTest, JoinAtom, JoinSpec, join};
 use crate::task::{Fact, FactId, Operator, Task};
-use crate::vocab::{Limit, Options, Structure};
+use crate::vocab::{Engine, Limit, Options, Structure};
 use lang::model::{ActionId, Condition, ObjectId, PredId, Program, Term};
 use std::fmt;
 
@@ -58,8 +58,30 @@ pub fn ground(program: &Program) -> Result<Task, GroundError> {
 
 /// Grounds under the limits of `opts`: its clock and timeout, cancellation, and its memory
 /// budget, against which the operator table is sized as it grows.
+/// With `auto` or `ff` and no `optimal`, a problem of many independent goal groups is first
+/// grounded group by group (`partial.rs`), and whole when that task has no plan FF finds.
 pub fn ground_with(program: &Program, opts: &Options) -> Result<Task, GroundError> {
-    ground_within(program, MAX_OPS, &Budget::new(opts))
+    let budget = Budget::new(opts);
+    if matches!(opts.engine, Engine::Auto | Engine::Ff)
+        && !opts.optimal
+        && let Some(task) = crate::partial::ground(program, opts, &budget)?
+    {
+        return Ok(task);
+    }
+    ground_within(program, MAX_OPS, &budget)
+}
+
+/// Which predicates some action changes.
+pub(crate) fn fluent_preds(program: &Program) -> Vec<bool> {
+    let mut fluent = vec![false; program.domain.preds.len()];
+    for a in &program.domain.actions {
+        for e in &a.eff {
+            if let Some(f) = fluent.get_mut(e.atom.pred.idx()) {
+                *f = true;
+            }
+        }
+    }
+    fluent
 }
 
 /// Grounds, stopping with `TooLarge` past `max_ops` operators.
@@ -170,7 +192,26 @@ fn check_model(program: &Program) -> Result<(), GroundError> {
     Ok(())
 }
 
+/// Everything at once, or goal group by goal group over the objects each may use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Scope {
+    Full,
+    /// `crate::partial`'s runs, with this many spare object clusters per goal group.
+    Partial {
+        spare: usize,
+    },
+}
+
 fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<Task, GroundError> {
+    ground_scoped(program, max_ops, budget, Scope::Full)
+}
+
+pub(crate) fn ground_scoped(
+    program: &Program,
+    max_ops: usize,
+    budget: &Budget,
+    scope: Scope,
+) -> Result<Task, GroundError> {
     check_model(program)?;
     let dom = &program.domain;
     let prob = &program.problem;
@@ -201,26 +242,38 @@ fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<T
 
     let mut atoms = Atoms::default();
     // Goal atoms first, so that goal facts get the first ids, in goal order.
-    let mut goal_table: Vec<AtomTable> = vec![AtomTable::default(); n_preds];
     for g in &prob.goal {
         if fluent[g.atom.pred.idx()] {
             atoms.intern(g.atom.pred, g.atom.args.clone());
-            if g.positive {
-                goal_table[g.atom.pred.idx()].insert(g.atom.args.clone());
-            }
         }
     }
     let mut static_table: Vec<AtomTable> = vec![AtomTable::default(); n_preds];
-    let mut reached: Vec<AtomTable> = vec![AtomTable::default(); n_preds];
     let mut init_atoms: Vec<AtomId> = Vec::new();
-    for a in &prob.init {
+    // Indices into `prob.init` of the fluent atoms (each run's reachability starts there).
+    let mut fluent_init: Vec<usize> = Vec::new();
+    for (i, a) in prob.init.iter().enumerate() {
         if fluent[a.pred.idx()] {
-            reached[a.pred.idx()].insert(a.args.clone());
+            fluent_init.push(i);
             init_atoms.push(atoms.intern(a.pred, a.args.clone()));
         } else {
             static_table[a.pred.idx()].insert(a.args.clone());
         }
     }
+    // One run over everything, or one per goal group over the objects it may use.
+    let runs: Vec<crate::partial::Run> = match scope {
+        Scope::Full => vec![crate::partial::Run::everything(program, &fluent_init)],
+        Scope::Partial { spare } => {
+            crate::partial::runs(program, &fluent, spare).ok_or_else(|| {
+                GroundError::BadModel(
+                    "partial grounding asked for a problem it does not fit".into(),
+                )
+            })?
+        }
+    };
+    let mut allow: Vec<bool> = match scope {
+        Scope::Full => Vec::new(),
+        Scope::Partial { .. } => vec![false; prob.objects.len()],
+    };
 
     // Per-type membership, computed once.
     let type_members: Vec<Vec<bool>> = (0..dom.types.len())
@@ -234,206 +287,248 @@ fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<T
 
     let mut seen: HashSet<(ActionId, Vec<ObjectId>)> = HashSet::default();
     let mut raw: Vec<RawOp> = Vec::new();
-    // The sizes of the fluent tables each action was last joined against: unchanged ⇒ skip.
-    let mut last_sizes: Vec<Option<Vec<usize>>> = vec![None; dom.actions.len()];
-    let mut cursors: Vec<Vec<(usize, usize)>> = vec![Vec::new(); dom.actions.len()];
-    loop {
-        let before = raw.len();
-        for (ai, action) in dom.actions.iter().enumerate() {
-            let action_id = ActionId(ai as u32);
-            // Count, per fluent precondition, the reached tuples its types admit (tables only
-            // grow, so a cursor per atom suffices): an action whose counts did not change
-            // would find nothing new.
-            let fluent_atoms: Vec<&lang::model::Atom> = action
-                .pre
-                .iter()
-                .filter_map(|c| match c {
-                    Condition::Lit(l) if l.positive && fluent[l.atom.pred.idx()] => Some(&l.atom),
-                    Condition::Lit(_) | Condition::Eq { .. } => None,
-                })
-                .collect();
-            if cursors[ai].len() != fluent_atoms.len() {
-                cursors[ai] = vec![(0, 0); fluent_atoms.len()];
-            }
-            for (atom, (cur, count)) in fluent_atoms.iter().zip(cursors[ai].iter_mut()) {
-                let table = &reached[atom.pred.idx()];
-                for t in table.tuples.get(*cur..).unwrap_or(&[]) {
-                    let fits = atom.args.iter().zip(t).all(|(term, o)| match *term {
-                        Term::Object(c) => c == *o,
-                        Term::Param(p) => action
-                            .params
-                            .get(p as usize)
-                            .and_then(|par| type_members.get(par.ty.idx()))
-                            .and_then(|m| m.get(o.idx()))
-                            .copied()
-                            .unwrap_or(false),
-                    });
-                    if fits {
-                        *count += 1;
-                    }
-                }
-                *cur = table.len();
-            }
-            let sizes: Vec<usize> = cursors[ai].iter().map(|c| c.1).collect();
-            if last_sizes[ai].as_ref() == Some(&sizes) {
-                continue;
-            }
-            last_sizes[ai] = Some(sizes);
-            let domain: Vec<Vec<bool>> = action
-                .params
-                .iter()
-                .map(|p| type_members.get(p.ty.idx()).cloned().unwrap_or_default())
-                .collect();
-            let eqs: Vec<EqTest> = action
-                .pre
-                .iter()
-                .filter_map(|c| match *c {
-                    Condition::Eq { a, b, equal, .. } => Some(EqTest { a, b, equal }),
-                    Condition::Lit(_) => None,
-                })
-                .collect();
-            let spec = JoinSpec {
-                domain: &domain,
-                eqs: &eqs,
-            };
-            let mut base: Vec<JoinAtom> = Vec::new();
-            for c in &action.pre {
-                if let Condition::Lit(l) = c
-                    && l.positive
-                {
-                    let p = l.atom.pred.idx();
-                    let table = if fluent[p] {
-                        &reached[p]
-                    } else {
-                        &static_table[p]
-                    };
-                    base.push(JoinAtom {
-                        args: &l.atom.args,
-                        table,
-                    });
-                }
-            }
-            let adds: Vec<&lang::model::Atom> = action
-                .eff
-                .iter()
-                .filter(|e| e.positive)
-                .map(|e| &e.atom)
-                .collect();
-            let goal_driven = !adds.is_empty()
-                && adds
-                    .iter()
-                    .all(|a| !in_pre[a.pred.idx()] && !negated_somewhere[a.pred.idx()])
-                && action
-                    .eff
-                    .iter()
-                    .filter(|e| !e.positive)
-                    .all(|e| !negated_somewhere[e.atom.pred.idx()]);
-            let mut found: Vec<Vec<ObjectId>> = Vec::new();
-            let mut over = false;
-            let mut stopped: Option<GroundError> = None;
-            let mut calls = 0u32;
-            let n_atoms = atoms.list.len();
-            let mut collect = |args: &[ObjectId]| {
-                // The clock and the growing table, now and then: a join can run long.
-                calls = calls.wrapping_add(1);
-                if calls.is_multiple_of(4096)
-                    && let Err(e) = ground_check(budget, raw.len() + found.len(), n_atoms)
-                {
-                    stopped = Some(e);
-                    return false;
-                }
-                if seen.contains(&(action_id, args.to_vec())) {
-                    return true;
-                }
-                let negs_ok = action.pre.iter().all(|c| match c {
-                    Condition::Lit(l) if !l.positive && !fluent[l.atom.pred.idx()] => {
-                        let g = ground_args(&l.atom.args, args);
-                        !static_table[l.atom.pred.idx()].contains(&g)
-                    }
-                    Condition::Lit(_) | Condition::Eq { .. } => true,
-                });
-                if negs_ok {
-                    seen.insert((action_id, args.to_vec()));
-                    found.push(args.to_vec());
-                    if raw.len() + found.len() > max_ops {
-                        over = true;
-                        return false;
-                    }
-                }
-                true
-            };
-            if goal_driven {
-                for add in &adds {
-                    let mut with_goal: Vec<JoinAtom> = Vec::with_capacity(base.len() + 1);
-                    with_goal.push(JoinAtom {
-                        args: &add.args,
-                        table: &goal_table[add.pred.idx()],
-                    });
-                    with_goal.extend(base.iter().map(|j| JoinAtom {
-                        args: j.args,
-                        table: j.table,
-                    }));
-                    if !join(&spec, &with_goal, &mut collect) {
-                        break;
-                    }
-                }
-            } else {
-                join(&spec, &base, &mut collect);
-            }
-            if let Some(e) = stopped {
-                return Err(e);
-            }
-            if over {
-                return Err(GroundError::TooLarge {
-                    ops: raw.len() + found.len(),
-                    limit: max_ops,
-                });
-            }
-            drop(base);
-            ground_check(budget, raw.len() + found.len(), atoms.list.len())?;
-            for (k, args) in found.into_iter().enumerate() {
-                // Interning a million operators' atoms takes seconds: the clock, now and then.
-                if k % 4096 == 4095 {
-                    ground_check(budget, raw.len(), atoms.list.len())?;
-                }
-                let mut op = RawOp {
-                    action: action_id,
-                    args: args.clone(),
-                    pre: Vec::new(),
-                    neg_pre: Vec::new(),
-                    add: Vec::new(),
-                    del: Vec::new(),
-                };
-                for c in &action.pre {
-                    if let Condition::Lit(l) = c
-                        && fluent[l.atom.pred.idx()]
-                    {
-                        let id = atoms.intern(l.atom.pred, ground_args(&l.atom.args, &args));
-                        if l.positive {
-                            op.pre.push(id)
-                        } else {
-                            op.neg_pre.push(id)
-                        }
-                    }
-                }
-                for e in &action.eff {
-                    let g = ground_args(&e.atom.args, &args);
-                    if e.positive {
-                        reached[e.atom.pred.idx()].insert(g.clone());
-                        op.add.push(atoms.intern(e.atom.pred, g));
-                    } else {
-                        op.del.push(atoms.intern(e.atom.pred, g));
-                    }
-                }
-                raw.push(op);
+    for run in &runs {
+        budget.check().map_err(|limit| GroundError::Limit {
+            limit,
+            ops: raw.len(),
+        })?;
+        let restricted = scope != Scope::Full;
+        for &o in &run.objects {
+            if let Some(a) = allow.get_mut(o.idx()) {
+                *a = true;
             }
         }
-        if raw.len() == before {
-            break;
+        let allow_mask: Option<&[bool]> = restricted.then_some(allow.as_slice());
+        let mut goal_table: Vec<AtomTable> = vec![AtomTable::default(); n_preds];
+        for &gi in &run.goals {
+            if let Some(g) = prob.goal.get(gi)
+                && fluent[g.atom.pred.idx()]
+                && g.positive
+            {
+                goal_table[g.atom.pred.idx()].insert(g.atom.args.clone());
+            }
+        }
+        let mut reached: Vec<AtomTable> = vec![AtomTable::default(); n_preds];
+        for &ii in &run.init {
+            if let Some(a) = prob.init.get(ii) {
+                reached[a.pred.idx()].insert(a.args.clone());
+            }
+        }
+        // The sizes of the fluent tables each action was last joined against: unchanged ⇒ skip.
+        let mut last_sizes: Vec<Option<Vec<usize>>> = vec![None; dom.actions.len()];
+        let mut cursors: Vec<Vec<(usize, usize)>> = vec![Vec::new(); dom.actions.len()];
+        loop {
+            let before = raw.len();
+            for (ai, action) in dom.actions.iter().enumerate() {
+                let action_id = ActionId(ai as u32);
+                // Count, per fluent precondition, the reached tuples its types admit (tables only
+                // grow, so a cursor per atom suffices): an action whose counts did not change
+                // would find nothing new.
+                let fluent_atoms: Vec<&lang::model::Atom> = action
+                    .pre
+                    .iter()
+                    .filter_map(|c| match c {
+                        Condition::Lit(l) if l.positive && fluent[l.atom.pred.idx()] => {
+                            Some(&l.atom)
+                        }
+                        Condition::Lit(_) | Condition::Eq { .. } => None,
+                    })
+                    .collect();
+                if cursors[ai].len() != fluent_atoms.len() {
+                    cursors[ai] = vec![(0, 0); fluent_atoms.len()];
+                }
+                for (atom, (cur, count)) in fluent_atoms.iter().zip(cursors[ai].iter_mut()) {
+                    let table = &reached[atom.pred.idx()];
+                    for t in table.tuples.get(*cur..).unwrap_or(&[]) {
+                        let fits = atom.args.iter().zip(t).all(|(term, o)| match *term {
+                            Term::Object(c) => c == *o,
+                            Term::Param(p) => {
+                                action
+                                    .params
+                                    .get(p as usize)
+                                    .and_then(|par| type_members.get(par.ty.idx()))
+                                    .and_then(|m| m.get(o.idx()))
+                                    .copied()
+                                    .unwrap_or(false)
+                                    && allow_mask
+                                        .is_none_or(|a| a.get(o.idx()).copied().unwrap_or(false))
+                            }
+                        });
+                        if fits {
+                            *count += 1;
+                        }
+                    }
+                    *cur = table.len();
+                }
+                let sizes: Vec<usize> = cursors[ai].iter().map(|c| c.1).collect();
+                if last_sizes[ai].as_ref() == Some(&sizes) {
+                    continue;
+                }
+                last_sizes[ai] = Some(sizes);
+                let domain: Vec<&[bool]> = action
+                    .params
+                    .iter()
+                    .map(|p| type_members.get(p.ty.idx()).map_or(&[][..], Vec::as_slice))
+                    .collect();
+                let eqs: Vec<EqTest> = action
+                    .pre
+                    .iter()
+                    .filter_map(|c| match *c {
+                        Condition::Eq { a, b, equal, .. } => Some(EqTest { a, b, equal }),
+                        Condition::Lit(_) => None,
+                    })
+                    .collect();
+                let spec = JoinSpec {
+                    domain: &domain,
+                    eqs: &eqs,
+                    allow: allow_mask,
+                };
+                let mut base: Vec<JoinAtom> = Vec::new();
+                for c in &action.pre {
+                    if let Condition::Lit(l) = c
+                        && l.positive
+                    {
+                        let p = l.atom.pred.idx();
+                        let table = if fluent[p] {
+                            &reached[p]
+                        } else {
+                            &static_table[p]
+                        };
+                        base.push(JoinAtom {
+                            args: &l.atom.args,
+                            table,
+                        });
+                    }
+                }
+                let adds: Vec<&lang::model::Atom> = action
+                    .eff
+                    .iter()
+                    .filter(|e| e.positive)
+                    .map(|e| &e.atom)
+                    .collect();
+                let goal_driven = !adds.is_empty()
+                    && adds
+                        .iter()
+                        .all(|a| !in_pre[a.pred.idx()] && !negated_somewhere[a.pred.idx()])
+                    && action
+                        .eff
+                        .iter()
+                        .filter(|e| !e.positive)
+                        .all(|e| !negated_somewhere[e.atom.pred.idx()]);
+                let mut found: Vec<Vec<ObjectId>> = Vec::new();
+                let mut over = false;
+                let mut stopped: Option<GroundError> = None;
+                let mut calls = 0u32;
+                let n_atoms = atoms.list.len();
+                let mut collect = |args: &[ObjectId]| {
+                    // The clock and the growing table, now and then: a join can run long.
+                    calls = calls.wrapping_add(1);
+                    if calls.is_multiple_of(4096)
+                        && let Err(e) = ground_check(budget, raw.len() + found.len(), n_atoms)
+                    {
+                        stopped = Some(e);
+                        return false;
+                    }
+                    if seen.contains(&(action_id, args.to_vec())) {
+                        return true;
+                    }
+                    let negs_ok = action.pre.iter().all(|c| match c {
+                        Condition::Lit(l) if !l.positive && !fluent[l.atom.pred.idx()] => {
+                            let g = ground_args(&l.atom.args, args);
+                            !static_table[l.atom.pred.idx()].contains(&g)
+                        }
+                        Condition::Lit(_) | Condition::Eq { .. } => true,
+                    });
+                    if negs_ok {
+                        seen.insert((action_id, args.to_vec()));
+                        found.push(args.to_vec());
+                        if raw.len() + found.len() > max_ops {
+                            over = true;
+                            return false;
+                        }
+                    }
+                    true
+                };
+                if goal_driven {
+                    for add in &adds {
+                        let mut with_goal: Vec<JoinAtom> = Vec::with_capacity(base.len() + 1);
+                        with_goal.push(JoinAtom {
+                            args: &add.args,
+                            table: &goal_table[add.pred.idx()],
+                        });
+                        with_goal.extend(base.iter().map(|j| JoinAtom {
+                            args: j.args,
+                            table: j.table,
+                        }));
+                        if !join(&spec, &with_goal, &mut collect) {
+                            break;
+                        }
+                    }
+                } else {
+                    join(&spec, &base, &mut collect);
+                }
+                if let Some(e) = stopped {
+                    return Err(e);
+                }
+                if over {
+                    return Err(GroundError::TooLarge {
+                        ops: raw.len() + found.len(),
+                        limit: max_ops,
+                    });
+                }
+                drop(base);
+                ground_check(budget, raw.len() + found.len(), atoms.list.len())?;
+                for (k, args) in found.into_iter().enumerate() {
+                    // Interning a million operators' atoms takes seconds: the clock, now and then.
+                    if k % 4096 == 4095 {
+                        ground_check(budget, raw.len(), atoms.list.len())?;
+                    }
+                    let mut op = RawOp {
+                        action: action_id,
+                        args: args.clone(),
+                        pre: Vec::new(),
+                        neg_pre: Vec::new(),
+                        add: Vec::new(),
+                        del: Vec::new(),
+                    };
+                    for c in &action.pre {
+                        if let Condition::Lit(l) = c
+                            && fluent[l.atom.pred.idx()]
+                        {
+                            let id = atoms.intern(l.atom.pred, ground_args(&l.atom.args, &args));
+                            if l.positive {
+                                op.pre.push(id)
+                            } else {
+                                op.neg_pre.push(id)
+                            }
+                        }
+                    }
+                    for e in &action.eff {
+                        let g = ground_args(&e.atom.args, &args);
+                        if e.positive {
+                            reached[e.atom.pred.idx()].insert(g.clone());
+                            op.add.push(atoms.intern(e.atom.pred, g));
+                        } else {
+                            op.del.push(atoms.intern(e.atom.pred, g));
+                        }
+                    }
+                    raw.push(op);
+                }
+            }
+            if raw.len() == before {
+                break;
+            }
+        }
+        for &o in &run.objects {
+            if let Some(a) = allow.get_mut(o.idx()) {
+                *a = false;
+            }
         }
     }
     ground_check(budget, raw.len(), atoms.list.len())?;
-    compile(program, &atoms, &raw, &init_atoms, &fluent, budget)
+    let mut task = compile(program, &atoms, &raw, &init_atoms, &fluent, budget)?;
+    task.partial = scope != Scope::Full;
+    Ok(task)
 }
 
 fn ground_args(terms: &[Term], args: &[ObjectId]) -> Vec<ObjectId> {
@@ -728,5 +823,6 @@ fn compile(
         init: map(&init_old),
         goal,
         goal_src,
+        partial: false,
     })
 }

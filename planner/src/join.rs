@@ -58,7 +58,10 @@ pub struct EqTest {
 /// The fixed part of a join: parameter domains and equality tests.
 pub struct JoinSpec<'a> {
     /// `domain[param][object]`: the object has the parameter's type.
-    pub domain: &'a [Vec<bool>],
+    pub domain: &'a [&'a [bool]],
+    /// Only these objects may be bound (`None`: every object), for grounding one goal
+    /// group's objects at a time.
+    pub allow: Option<&'a [bool]>,
     pub eqs: &'a [EqTest],
 }
 
@@ -73,6 +76,11 @@ pub fn join(
     let mut binding: Vec<Option<ObjectId>> = vec![None; n];
     let mut done = vec![false; atoms.len()];
     step(spec, atoms, &mut binding, &mut done, emit)
+}
+
+fn allowed(spec: &JoinSpec, o: ObjectId) -> bool {
+    spec.allow
+        .is_none_or(|a| a.get(o.idx()).copied().unwrap_or(false))
 }
 
 fn value(binding: &[Option<ObjectId>], t: Term) -> Option<ObjectId> {
@@ -191,7 +199,8 @@ fn step(
                                 .get(p)
                                 .and_then(|d| d.get(o.idx()))
                                 .copied()
-                                .unwrap_or(false);
+                                .unwrap_or(false)
+                                && allowed(spec, o);
                             if typed {
                                 if let Some(slot) = binding.get_mut(p) {
                                     *slot = Some(o);
@@ -235,9 +244,9 @@ fn enumerate_free(
         let args: Vec<ObjectId> = binding.iter().map(|b| b.unwrap_or(ObjectId(0))).collect();
         return emit(&args);
     };
-    let domain = spec.domain.get(p).map_or(&[][..], Vec::as_slice);
+    let domain = spec.domain.get(p).copied().unwrap_or(&[]);
     for (oi, &typed) in domain.iter().enumerate() {
-        if !typed {
+        if !typed || !allowed(spec, ObjectId(oi as u32)) {
             continue;
         }
         if let Some(slot) = binding.get_mut(p) {

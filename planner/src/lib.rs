@@ -18,6 +18,7 @@ mod ground;
 mod join;
 mod landmarks;
 pub mod pack;
+mod partial;
 pub mod postprocess;
 pub mod reference;
 mod relaxed;

@@ -5,29 +5,60 @@
 use crate::task::{OpId, Plan, Task};
 use crate::validate::validate;
 
-/// Parallel steps for a valid sequential plan.
+/// Parallel steps for a valid sequential plan. Linear in the plan's length: per fact, the
+/// latest step that needs, adds or deletes it; per resource and operator, the latest step
+/// that uses it (the same earliest steps as comparing every pair of operators).
 pub fn pack(task: &Task, seq: &[OpId]) -> Plan {
-    let mut step_of: Vec<usize> = Vec::with_capacity(seq.len());
+    // Latest step + 1 (0: none yet).
+    let n = task.facts.len();
+    let mut last_pre = vec![0usize; n];
+    let mut last_add = vec![0usize; n];
+    let mut last_del = vec![0usize; n];
+    let mut last_op: crate::fxhash::FxHashMap<OpId, usize> = Default::default();
+    let mut last_res: crate::fxhash::FxHashMap<lang::model::ObjectId, usize> = Default::default();
     let mut steps: Vec<Vec<OpId>> = Vec::new();
-    for (i, &o) in seq.iter().enumerate() {
+    let at = |v: &[usize], f: crate::task::FactId| v.get(f.idx()).copied().unwrap_or(0);
+    for &o in seq {
         let op = task.op(o);
-        let mut earliest = 0usize;
-        for (j, &prev) in seq[..i].iter().enumerate() {
-            if step_of[j] < earliest {
-                continue;
-            }
-            let p = task.op(prev);
-            let depends =
-                task.conflicts(prev, o) || p.add.iter().any(|a| op.pre.contains(a)) || prev == o;
-            if depends {
-                earliest = step_of[j] + 1;
-            }
+        // Conflicts (`Task::conflicts`), support (an earlier add of a precondition), repeats.
+        let mut earliest = last_op.get(&o).copied().unwrap_or(0);
+        for &f in &op.pre {
+            earliest = earliest.max(at(&last_add, f)).max(at(&last_del, f));
+        }
+        for &f in &op.add {
+            earliest = earliest.max(at(&last_del, f));
+        }
+        for &f in &op.del {
+            earliest = earliest.max(at(&last_pre, f)).max(at(&last_add, f));
+        }
+        for r in &op.resources {
+            earliest = earliest.max(last_res.get(r).copied().unwrap_or(0));
         }
         if steps.len() <= earliest {
             steps.resize_with(earliest + 1, Vec::new);
         }
         steps[earliest].push(o);
-        step_of.push(earliest);
+        let mark = earliest + 1;
+        let raise = |v: &mut [usize], f: crate::task::FactId| {
+            if let Some(x) = v.get_mut(f.idx()) {
+                *x = (*x).max(mark);
+            }
+        };
+        for &f in &op.pre {
+            raise(&mut last_pre, f);
+        }
+        for &f in &op.add {
+            raise(&mut last_add, f);
+        }
+        for &f in &op.del {
+            raise(&mut last_del, f);
+        }
+        for &r in &op.resources {
+            let e = last_res.entry(r).or_insert(0);
+            *e = (*e).max(mark);
+        }
+        let e = last_op.entry(o).or_insert(0);
+        *e = (*e).max(mark);
     }
     for s in &mut steps {
         s.sort_unstable();

@@ -49,7 +49,11 @@ pub fn solve(task: &Task, opts: &Options) -> Outcome {
     let t0 = Instant::now();
     if let Some(outcome) = trivial(task, &mut stats) {
         stats.phase("check", t0);
-        return gate(task, opts, outcome);
+        let outcome = gate(task, opts, outcome);
+        return match task.partial {
+            true => no_proof_from_a_partial_task(outcome),
+            false => outcome,
+        };
     }
     stats.bounds.raise(1, BoundSource::Trivial);
     stats.phase("check", t0);
@@ -58,11 +62,33 @@ pub fn solve(task: &Task, opts: &Options) -> Outcome {
         Err(l) => limit(l, &mut stats),
     };
     let mut outcome = gate(task, opts, outcome);
+    if task.partial {
+        outcome = no_proof_from_a_partial_task(outcome);
+    }
     let (Outcome::Solved { stats, .. }
     | Outcome::Unsolvable { stats, .. }
     | Outcome::LimitReached { stats, .. }) = &mut outcome;
     stats.peak_bytes = stats.peak_bytes.max(budget.peak_bytes());
     outcome
+}
+
+/// A task grounded group by group lacks operators the problem has: "no plan" on it proves
+/// nothing about the problem, so it is reported as the search having run out of work.
+fn no_proof_from_a_partial_task(outcome: Outcome) -> Outcome {
+    match outcome {
+        Outcome::Unsolvable { mut stats, .. } => {
+            stats.attempts.push((
+                Engine::Auto,
+                "no plan among the operators grounded group by group; that proves nothing about the whole problem".into(),
+            ));
+            let nodes = stats.nodes;
+            Outcome::LimitReached {
+                limit: Limit::Work { nodes },
+                stats,
+            }
+        }
+        other @ (Outcome::Solved { .. } | Outcome::LimitReached { .. }) => other,
+    }
 }
 
 /// The gate: nothing leaves unvalidated, and "optimal" means the bounds meet.
@@ -131,6 +157,17 @@ fn run_auto(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stats) -> 
     if opts.optimal {
         // SAT between FF's plan and the lower bound proves what Graphplan's search cannot.
         return crate::sat::run(task, opts, budget, stats);
+    }
+    if task.partial {
+        // Landmarks and step-optimal search on a part of the problem would prove nothing.
+        stats.attempts.push((
+            Engine::Auto,
+            format!(
+                "grounded goal group by goal group ({} operators): FF's plan, no lower bound",
+                task.ops.len()
+            ),
+        ));
+        return ff::run(task, opts, budget, stats);
     }
     let t0 = Instant::now();
     let mut bound = ResourceBound::new(task, budget);

@@ -56,6 +56,10 @@ pub struct Task {
     /// For each `goal` entry, the index of the goal literal in `Program::problem.goal` it came
     /// from (so explanations can point at its span). Empty for hand-built tasks.
     pub goal_src: Vec<usize>,
+    /// Grounded goal group by goal group over a chosen subset of the objects (`partial.rs`):
+    /// its plans are plans of the problem, but no lower bound or proof from it holds for the
+    /// problem, which may have more operators.
+    pub partial: bool,
 }
 
 impl Task {

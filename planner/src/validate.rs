@@ -3,7 +3,9 @@
 //! before the step; then every order of the step applies cleanly. The goal must hold at the end.
 
 use crate::bits::BitSet;
+use crate::fxhash::FxHashMap;
 use crate::task::{FactId, OpId, Plan, Task};
+use lang::model::ObjectId;
 use std::fmt;
 
 /// The first thing wrong with a plan.
@@ -50,27 +52,73 @@ impl fmt::Display for PlanFault {
 
 impl std::error::Error for PlanFault {}
 
-/// Checks `plan` against `task` step by step.
+/// Checks `plan` against `task` step by step. Linear in the plan's size: within a step, the
+/// first operator that deletes, needs or adds each fact and uses each resource is remembered,
+/// so the earliest operator a new one conflicts with is found without comparing every pair.
 pub fn validate(task: &Task, plan: &Plan) -> Result<(), PlanFault> {
     let mut state = BitSet::new(task.facts.len());
     for f in &task.init {
         state.insert(f.idx());
     }
+    let mut first_del: FxHashMap<FactId, usize> = FxHashMap::default();
+    let mut first_pre: FxHashMap<FactId, usize> = FxHashMap::default();
+    let mut first_add: FxHashMap<FactId, usize> = FxHashMap::default();
+    let mut first_res: FxHashMap<ObjectId, usize> = FxHashMap::default();
+    let mut in_step: FxHashMap<OpId, usize> = FxHashMap::default();
     for (step, ops) in plan.steps.iter().enumerate() {
+        first_del.clear();
+        first_pre.clear();
+        first_add.clear();
+        first_res.clear();
+        in_step.clear();
         for (i, &o) in ops.iter().enumerate() {
             if o.idx() >= task.ops.len() {
                 return Err(PlanFault::UnknownOp { step, op: o });
             }
-            if ops[..i].contains(&o) {
+            if in_step.contains_key(&o) {
                 return Err(PlanFault::Repeated { step, op: o });
             }
-            for &b in &ops[..i] {
-                if task.conflicts(b, o) {
-                    return Err(PlanFault::Conflict { step, a: b, b: o });
-                }
+            let op = task.op(o);
+            // `Task::conflicts` with an earlier b: b deletes what o needs or adds, o deletes
+            // what b needs or adds, or they share a resource.
+            let hits = |map: &FxHashMap<FactId, usize>, facts: &[FactId]| {
+                facts.iter().filter_map(|f| map.get(f).copied()).min()
+            };
+            let earliest = [
+                hits(&first_del, &op.pre),
+                hits(&first_del, &op.add),
+                hits(&first_pre, &op.del),
+                hits(&first_add, &op.del),
+                op.resources
+                    .iter()
+                    .filter_map(|r| first_res.get(r).copied())
+                    .min(),
+            ]
+            .into_iter()
+            .flatten()
+            .min();
+            if let Some(j) = earliest {
+                return Err(PlanFault::Conflict {
+                    step,
+                    a: ops[j],
+                    b: o,
+                });
             }
-            if let Some(&fact) = task.op(o).pre.iter().find(|p| !state.contains(p.idx())) {
+            if let Some(&fact) = op.pre.iter().find(|p| !state.contains(p.idx())) {
                 return Err(PlanFault::Precondition { step, op: o, fact });
+            }
+            in_step.insert(o, i);
+            for &f in &op.del {
+                first_del.entry(f).or_insert(i);
+            }
+            for &f in &op.pre {
+                first_pre.entry(f).or_insert(i);
+            }
+            for &f in &op.add {
+                first_add.entry(f).or_insert(i);
+            }
+            for &r in &op.resources {
+                first_res.entry(r).or_insert(i);
             }
         }
         for &o in ops {

@@ -113,3 +113,82 @@ fn the_welding_frame_grounds_to_few_operators() {
     assert_eq!(task.goal.len(), 4);
     assert_eq!(task.goal_src, vec![0, 1, 2, 3]);
 }
+
+/// Operator ids of `whole` by action and arguments.
+fn by_name(whole: &planner::Task) -> std::collections::HashMap<String, planner::OpId> {
+    whole
+        .ops
+        .iter()
+        .enumerate()
+        .map(|(i, o)| {
+            (
+                format!("{:?}{:?}", o.action, o.args),
+                planner::OpId(i as u32),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn many_goal_groups_are_grounded_group_by_group_and_the_plan_holds_in_the_whole_task() {
+    // 80 frames, 80 independent goal groups: any tube fits any fastener, so the whole
+    // grounding is quadratic (2 × 320² operators), the partial one linear.
+    let program = compile(&support::frames(80));
+    let part = planner::ground(&program).unwrap();
+    let whole = planner::ground_with(
+        &program,
+        &planner::Options {
+            engine: planner::Engine::Graphplan,
+            ..planner::Options::default()
+        },
+    )
+    .unwrap();
+    assert!(part.partial && !whole.partial);
+    assert!(
+        part.ops.len() * 20 < whole.ops.len(),
+        "{} against {}",
+        part.ops.len(),
+        whole.ops.len()
+    );
+    let out = planner::solve(&part, &planner::Options::default());
+    let planner::Outcome::Solved {
+        plan,
+        optimal,
+        stats,
+        ..
+    } = &out
+    else {
+        panic!("{out:?}");
+    };
+    assert_eq!(plan.n_actions(), 8 * 80);
+    // No bound from a part of the problem: the trivial one only, so nothing is "proven".
+    assert!(!optimal && stats.bounds.lower == 1, "{:?}", stats.bounds);
+    // The same actions are a plan of the whole task.
+    let names = by_name(&whole);
+    let steps = plan
+        .steps
+        .iter()
+        .map(|s| {
+            s.iter()
+                .map(|&o| {
+                    let op = part.op(o);
+                    names[&format!("{:?}{:?}", op.action, op.args)]
+                })
+                .collect()
+        })
+        .collect();
+    planner::validate(&whole, &planner::Plan { steps }).unwrap();
+}
+
+#[test]
+fn goal_groups_whose_objects_are_all_linked_are_grounded_whole() {
+    // The same 80 frames with every frame's fasteners linked to the next frame's: one
+    // cluster holds them all, so nothing is gained by grounding group by group.
+    let mut src = support::frames(80);
+    let links: Vec<String> = (0..79)
+        .map(|i| format!("butt_at(f{i}l, f{}b)", i + 1))
+        .collect();
+    src = src.replacen(" init { ", &format!(" init {{ {}, ", links.join(", ")), 1);
+    let task = planner::ground(&compile(&src)).unwrap();
+    assert!(!task.partial);
+}

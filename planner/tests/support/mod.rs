@@ -155,6 +155,7 @@ impl TaskBuilder {
                 init: Vec::new(),
                 goal: Vec::new(),
                 goal_src: Vec::new(),
+                partial: false,
             },
         }
     }
