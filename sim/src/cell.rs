@@ -21,8 +21,11 @@ use stdlib::SceneSpec;
 
 /// Finger tips reach this far below the tool centre point (the tube's axis when grasping), mm.
 pub const FINGER_TIP: f64 = 7.0;
+/// Finger length, mm.
 pub const FINGER_LEN: f64 = 70.0;
+/// Finger thickness (across the grip), mm.
 pub const FINGER_THICK: f64 = 8.0;
+/// Finger width, mm.
 pub const FINGER_WIDTH: f64 = 20.0;
 /// How much wider than the tube each finger stands when open, mm.
 pub const FINGER_OPEN_GAP: f64 = 9.0;
@@ -32,62 +35,95 @@ pub const BASE_CLEARANCE: f64 = 120.0;
 /// A held tube: the fixed joint formed on a closed, contacting grasp.
 #[derive(Clone, Debug)]
 pub struct Grasp {
+    /// The held tube's index in `Cell::tubes`.
     pub tube: usize,
+    /// The fixed joint holding the tube to the tool; `None` once the grip has given way.
     pub joint: Option<ImpulseJointHandle>,
     /// The held body's pose in the tool frame when the grasp formed.
     pub rel: Isometry3<f64>,
 }
 
+/// One arm's rapier bodies and its current joint state.
 pub struct ArmRig {
+    /// The arm as laid out from the scene.
     pub geom: RobotGeom,
+    /// Link lengths sized for the arm's work.
     pub dims: ArmDims,
+    /// Current joint angles, radians.
     pub joints: Joints,
     /// Tool yaw being held (the tool's x axis on the table plan), radians.
     pub yaw: f64,
+    /// Kinematic bodies of the turret, upper arm, forearm, wrist and tool.
     pub links: [RigidBodyHandle; 5],
+    /// The two fingers' kinematic bodies.
     pub fingers: [RigidBodyHandle; 2],
     /// Inner face of each finger from the tool's centre plane, mm.
     pub finger_gap: f64,
+    /// The tube held now, if any.
     pub grasp: Option<Grasp>,
     /// The tube the fingers may touch in the current command.
     pub target_tube: Option<usize>,
+    /// Joint ranges the arm must stay within.
     pub limits: kinematics::JointLimits,
     /// The base yaw at home, from which the base's range is measured.
     pub home_yaw: f64,
 }
 
+/// A clamp fixture: fixed cradle pads and four kinematic jaws at a fastener.
 pub struct Clamp {
+    /// The fastener as laid out from the scene.
     pub geom: FastenerGeom,
+    /// The jaws' kinematic bodies.
     pub jaws: [RigidBodyHandle; 4],
     /// Inner face of each jaw from the clamp's axis, mm.
     pub gap: f64,
+    /// Whether the clamp is closed.
     pub closed: bool,
     /// Largest tube radius in the cell: the pads and open jaws are sized for it.
     pub size: f64,
 }
 
+/// A tube and its collider in the world.
 pub struct TubeBody {
+    /// The tube as laid out from the scene.
     pub geom: TubeGeom,
+    /// Its capsule collider; `None` for a tube missing by fault.
     pub collider: Option<ColliderHandle>,
 }
 
 /// The whole cell and the run's record so far.
 pub struct Cell {
+    /// The scene the cell was built from.
     pub spec: SceneSpec,
+    /// Positions and sizes derived from the scene.
     pub layout: Layout,
+    /// The run's settings.
     pub config: SimConfig,
+    /// The rapier world.
     pub phys: Phys,
+    /// The arms, in layout order.
     pub arms: Vec<ArmRig>,
+    /// The clamps, one per fastener in layout order.
     pub clamps: Vec<Clamp>,
+    /// The tubes, in layout order.
     pub tubes: Vec<TubeBody>,
+    /// Simulated time so far, seconds.
     pub time: f64,
+    /// Physics steps taken so far.
     pub steps: u64,
+    /// The plan step running now (counted from 0, `step_base` added); `None` outside steps.
     pub step: Option<usize>,
+    /// The command running now, for events and failures.
     pub command: String,
+    /// Events so far, in time order.
     pub events: Vec<Event>,
+    /// One record per plan step run.
     pub records: Vec<StepRecord>,
+    /// The trace frames and events recorded for replay.
     pub trace: Trace,
+    /// The welds made so far.
     pub welds: Vec<WeldRecord>,
+    /// The failure that stopped the run, if any.
     pub failure: Option<Failure>,
     /// The arm a watchdog failure is blamed on (for naming the track at fault).
     pub(crate) blame: Option<usize>,
@@ -120,6 +156,7 @@ fn iso_xy(x: f64, y: f64, z: f64, yaw: f64) -> Isometry3<f64> {
     )
 }
 
+/// The world isometry of a table-plan pose (centre and yaw about z).
 pub fn plan_iso(p: &PlanPose) -> Isometry3<f64> {
     iso_xy(p.centre[0], p.centre[1], p.centre[2], p.yaw)
 }
@@ -531,6 +568,7 @@ impl Cell {
         self.phys.world.colliders.get(c).and_then(|c| c.parent())
     }
 
+    /// The tool centre point's pose in the world from the arm's current joints.
     pub fn tool_pose(&self, arm: usize) -> Isometry3<f64> {
         let a = &self.arms[arm];
         kinematics::forward(&a.dims, &a.joints).tool
@@ -573,12 +611,15 @@ impl Cell {
         })
     }
 
+    /// The index in `tubes` of the tube with handle `h`.
     pub fn tube_index(&self, h: stdlib::Handle) -> Option<usize> {
         self.tubes.iter().position(|t| t.geom.handle == h)
     }
+    /// The index in `arms` of the robot with handle `h`.
     pub fn arm_index(&self, h: stdlib::Handle) -> Option<usize> {
         self.arms.iter().position(|a| a.geom.handle == h)
     }
+    /// The index in `clamps` of the fastener with handle `h`.
     pub fn clamp_index(&self, h: stdlib::Handle) -> Option<usize> {
         self.clamps.iter().position(|c| c.geom.handle == h)
     }

@@ -14,8 +14,11 @@ pub enum Fault {
     /// The fastener stands displaced from where the program believes it: `along` its axis and
     /// `across` it (to its left), mm. `moved:F` alone is 30 mm across.
     Moved {
+        /// The fastener displaced.
         fastener: String,
+        /// Displacement along the fastener's axis, mm.
         along: f64,
+        /// Displacement across the fastener's axis (to its left), mm.
         across: f64,
     },
 }
@@ -75,6 +78,7 @@ impl Fault {
         }
     }
 
+    /// The object the fault acts on: the tube or the fastener.
     pub fn target(&self) -> &str {
         match self {
             Fault::Slip(t) | Fault::Missing(t) => t,
@@ -108,11 +112,13 @@ pub struct SimConfig {
     pub max_penetration: f64,
     /// Largest gap between two tube surfaces that a weld may bridge, mm.
     pub weld_gap: f64,
-    /// Pose tolerance for "at its fixture target", mm and degrees.
+    /// Position tolerance for "at its fixture target", mm.
     pub pose_tol_mm: f64,
+    /// Angle tolerance for "at its fixture target", degrees.
     pub pose_tol_deg: f64,
     /// Record a trace frame every this many physics steps (8: 30 Hz at 240 Hz; 0: only at step ends).
     pub trace_every: u64,
+    /// Faults to inject during the run.
     pub faults: Vec<Fault>,
 }
 
@@ -132,6 +138,7 @@ impl Default for SimConfig {
 }
 
 impl SimConfig {
+    /// The same settings with `faults` to inject.
     pub fn with_faults(mut self, faults: Vec<Fault>) -> SimConfig {
         self.faults = faults;
         self

@@ -26,6 +26,7 @@ impl SceneBuilder {
         });
         Handle(self.spec.objects.len() as u32 - 1)
     }
+    /// Add a robot with its base at `base` on the table plan and its `reach`, mm.
     pub fn robot(&mut self, name: &str, base: [f64; 2], reach: f64) -> Handle {
         self.add(
             name,
@@ -34,6 +35,7 @@ impl SceneBuilder {
             vec![("base", base.to_vec()), ("reach", vec![reach])],
         )
     }
+    /// Add a container (tray) centred at `at` on the table plan, mm.
     pub fn container(&mut self, name: &str, at: [f64; 2]) -> Handle {
         self.add(
             name,
@@ -42,6 +44,7 @@ impl SceneBuilder {
             vec![("at", at.to_vec())],
         )
     }
+    /// Add a fastener (clamp) at `at`, mm, its axis at `angle` degrees from the x axis.
     pub fn fastener(&mut self, name: &str, at: [f64; 2], angle: f64) -> Handle {
         self.add(
             name,
@@ -50,6 +53,7 @@ impl SceneBuilder {
             vec![("at", at.to_vec()), ("angle", vec![angle])],
         )
     }
+    /// Add a tube of `length` and `diameter`, mm.
     pub fn tube(&mut self, name: &str, length: f64, diameter: f64) -> Handle {
         self.add(
             name,
@@ -58,18 +62,21 @@ impl SceneBuilder {
             vec![("length", vec![length]), ("diameter", vec![diameter])],
         )
     }
+    /// Add the initial fact `pred(args…)`.
     pub fn init(&mut self, pred: &str, args: &[Handle]) {
         self.spec.init.push(SceneFact {
             pred: pred.into(),
             args: args.to_vec(),
         });
     }
+    /// Add the goal `pred(args…)`.
     pub fn goal(&mut self, pred: &str, args: &[Handle]) {
         self.spec.goals.push(SceneFact {
             pred: pred.into(),
             args: args.to_vec(),
         });
     }
+    /// The finished scene.
     pub fn build(self) -> SceneSpec {
         self.spec
     }
@@ -85,7 +92,9 @@ pub fn run_calls(robot: &mut dyn Robot, calls: &[RobotCall]) -> RobotResult {
 
 /// An example scene and a valid plan for it, one action per step in the given order.
 pub struct Example {
+    /// The scene.
     pub spec: SceneSpec,
+    /// The plan's robot calls, in order.
     pub calls: Vec<RobotCall>,
 }
 
@@ -192,6 +201,7 @@ fn pair(
     }
 }
 
+/// `examples/corner.asm`: two tubes welded at a 90° corner.
 pub fn corner() -> Example {
     pair(
         [("f1", [0.0, 0.0], 0.0), ("f2", [162.5, 137.5], 90.0)],
@@ -201,6 +211,7 @@ pub fn corner() -> Example {
     )
 }
 
+/// `examples/tee.asm`: a stem welded to the middle of a bar.
 pub fn tee() -> Example {
     pair(
         [("f_stem", [0.0, 162.5], 90.0), ("f_bar", [0.0, 0.0], 0.0)],
@@ -210,6 +221,7 @@ pub fn tee() -> Example {
     )
 }
 
+/// `examples/butt.asm`: two tubes welded end to end.
 pub fn butt() -> Example {
     pair(
         [("f1", [-150.0, 0.0], 0.0), ("f2", [150.0, 0.0], 0.0)],
@@ -255,6 +267,7 @@ fn frame_cell(
     (f, t)
 }
 
+/// `examples/frame.asm`: four tubes welded into a square frame by one arm.
 pub fn frame() -> Example {
     let (mut b, r, tray) = standard([0.0, -450.0], 900.0);
     let (f, t) = frame_cell(
@@ -278,6 +291,7 @@ pub fn frame() -> Example {
     }
 }
 
+/// `examples/two_arms.asm`: two arms, each with its own tray, working side by side.
 pub fn two_arms() -> Example {
     let mut b = SceneBuilder::default();
     let west = b.robot("west", [-300.0, -450.0], 800.0);

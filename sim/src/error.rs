@@ -4,10 +4,12 @@
 /// Every problem found before simulation starts, each naming the object or option at fault.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SetupError {
+    /// One line per problem, in the order found.
     pub problems: Vec<String>,
 }
 
 impl SetupError {
+    /// A setup error with a single problem.
     pub fn one(problem: impl Into<String>) -> SetupError {
         SetupError {
             problems: vec![problem.into()],

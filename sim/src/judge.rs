@@ -11,15 +11,20 @@ use stdlib::geometry::{self, Joint};
 /// A tube's axis: from end `p0` to end `p1`, and its radius.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
+    /// One end of the axis, mm.
     pub p0: Vector3<f64>,
+    /// The other end of the axis, mm.
     pub p1: Vector3<f64>,
+    /// Tube radius, mm.
     pub radius: f64,
 }
 
 impl Segment {
+    /// Axis length, end to end, mm.
     pub fn length(&self) -> f64 {
         (self.p1 - self.p0).norm()
     }
+    /// Unit vector from `p0` to `p1`.
     pub fn dir(&self) -> Vector3<f64> {
         (self.p1 - self.p0).normalize()
     }
@@ -32,10 +37,13 @@ pub struct Meeting {
     pub angle_deg: f64,
     /// Distance between the closest points of the axes, mm.
     pub distance: f64,
-    /// Where the closest points fall along each segment, 0..1.
+    /// Where the closest point falls along the first segment, 0..1.
     pub s: f64,
+    /// Where the closest point falls along the second segment, 0..1.
     pub t: f64,
+    /// The closest point on the first segment's axis, mm.
     pub point_a: Vector3<f64>,
+    /// The closest point on the second segment's axis, mm.
     pub point_b: Vector3<f64>,
 }
 

@@ -56,9 +56,13 @@ impl ArmDims {
 /// limited here: a tube gripper is symmetric and the model picks the nearest roll.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointLimits {
+    /// Base yaw limit either side of the home direction, degrees.
     pub yaw_deg: f64,
+    /// Shoulder elevation range (min, max), degrees; 0 is the upper arm level.
     pub shoulder_deg: (f64, f64),
+    /// Elbow bend range (min, max), degrees; 0 is straight.
     pub elbow_deg: (f64, f64),
+    /// Wrist pitch limit either way, degrees.
     pub wrist_deg: f64,
 }
 
@@ -175,7 +179,12 @@ pub fn forward(d: &ArmDims, q: &Joints) -> LinkFrames {
 #[derive(Clone, Debug, PartialEq)]
 pub enum IkFailure {
     /// The wrist centre is farther from the shoulder than the stretched arm.
-    TooFar { needed: f64, available: f64 },
+    TooFar {
+        /// Distance from the shoulder to the wrist centre, mm.
+        needed: f64,
+        /// The stretched arm's length, upper arm plus forearm, mm.
+        available: f64,
+    },
     /// The wrist centre is closer than the folded arm allows.
     TooClose,
 }

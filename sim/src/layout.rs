@@ -33,23 +33,33 @@ pub const MAX_TUBE_LENGTH: f64 = 2000.0;
 /// Free space between neighbouring tubes in a tray, mm.
 pub const TRAY_GAP: f64 = 22.0;
 
+/// A robot as the scene gives it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RobotGeom {
+    /// The robot's handle in the scene.
     pub handle: Handle,
+    /// The robot's name in the scene.
     pub name: String,
+    /// Where its base stands on the table plan, mm.
     pub base: [f64; 2],
+    /// How far the arm reaches from its base, mm.
     pub reach: f64,
     /// The heaviest tube it may carry, kg.
     pub payload: f64,
 }
 
+/// A container (a tray on the table) and the tubes laid in it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContainerGeom {
+    /// The container's handle in the scene.
     pub handle: Handle,
+    /// The container's name in the scene.
     pub name: String,
+    /// Centre of the tray on the table plan, mm.
     pub at: [f64; 2],
     /// Tubes laid in this container at the start, in slot order.
     pub slots: Vec<Handle>,
+    /// Distance between neighbouring slots, mm.
     pub pitch: f64,
     /// Direction of the tubes lying in it (0: along x), radians.
     pub yaw: f64,
@@ -57,49 +67,73 @@ pub struct ContainerGeom {
     pub shift: f64,
 }
 
+/// A fastener (a clamp fixture on the table).
 #[derive(Clone, Debug, PartialEq)]
 pub struct FastenerGeom {
+    /// The fastener's handle in the scene.
     pub handle: Handle,
+    /// The fastener's name in the scene.
     pub name: String,
     /// Where the program believes the clamp is (the scene's `at`).
     pub at: [f64; 2],
     /// Where the clamp physically stands (differs under a `moved:` fault).
     pub actual_at: [f64; 2],
+    /// Direction of the clamp's axis on the table plan, degrees from the x axis.
     pub angle_deg: f64,
 }
 
+/// A tube as the scene gives it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TubeGeom {
+    /// The tube's handle in the scene.
     pub handle: Handle,
+    /// The tube's name in the scene.
     pub name: String,
+    /// Length, end to end, mm.
     pub length: f64,
+    /// Outer radius (half the scene's `diameter`), mm.
     pub radius: f64,
     /// From the geometry (a tube of `wall` thickness) and the material's density, kg.
     pub mass: f64,
     /// False under a `missing:` fault: the tube is not in the cell.
     pub present: bool,
+    /// Where it lies before the program runs.
     pub start: Start,
 }
 
 /// Where a tube lies before the program runs.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Start {
-    Container { container: Handle, slot: usize },
+    /// In a container's tray.
+    Container {
+        /// The container.
+        container: Handle,
+        /// The slot it lies in, counted from 0 in `ContainerGeom::slots`.
+        slot: usize,
+    },
+    /// Already clamped in this fastener.
     Fastener(Handle),
 }
 
 /// A planned tube pose: the centre of its axis and the axis direction on the table plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlanPose {
+    /// Centre of the tube's axis, mm, world frame.
     pub centre: [f64; 3],
+    /// Direction of the axis on the table plan, radians from the x axis.
     pub yaw: f64,
 }
 
+/// The whole cell's geometry, read from a scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Layout {
+    /// The robots.
     pub robots: Vec<RobotGeom>,
+    /// The containers.
     pub containers: Vec<ContainerGeom>,
+    /// The fasteners.
     pub fasteners: Vec<FastenerGeom>,
+    /// The tubes.
     pub tubes: Vec<TubeGeom>,
 }
 
@@ -118,8 +152,9 @@ fn optional(
     need(spec, i, attr, 1, what, problems).map_or(default, |v| v[0])
 }
 
-/// Steel, kg/m³; a tube's wall when none is given, mm.
+/// Steel, kg/m³.
 pub const STEEL_DENSITY: f64 = 7850.0;
+/// A tube's wall thickness when none is given, mm.
 pub const DEFAULT_WALL: f64 = 2.0;
 
 /// The mass of a tube, kg: its wall's cross-section times its length times the density.
@@ -420,15 +455,19 @@ impl Layout {
         }
     }
 
+    /// The robot with handle `h`.
     pub fn robot(&self, h: Handle) -> Option<&RobotGeom> {
         self.robots.iter().find(|r| r.handle == h)
     }
+    /// The container with handle `h`.
     pub fn container(&self, h: Handle) -> Option<&ContainerGeom> {
         self.containers.iter().find(|c| c.handle == h)
     }
+    /// The fastener with handle `h`.
     pub fn fastener(&self, h: Handle) -> Option<&FastenerGeom> {
         self.fasteners.iter().find(|f| f.handle == h)
     }
+    /// The tube with handle `h`.
     pub fn tube(&self, h: Handle) -> Option<&TubeGeom> {
         self.tubes.iter().find(|t| t.handle == h)
     }

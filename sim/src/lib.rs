@@ -2,6 +2,8 @@
 //! `stdlib::Robot`, runs lowered programs and judges the joints physically.
 //! It never names `lang` or `planner`: the `stdlib::SceneSpec` is all it sees of a problem.
 
+#![warn(missing_docs)]
+
 pub mod cell;
 mod commands;
 pub mod config;

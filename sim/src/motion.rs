@@ -9,9 +9,11 @@ use crate::tracks::{Goal, Micro};
 use nalgebra::{Point3, Vector3};
 use std::f64::consts::PI;
 
-/// Straight moves in free space and near parts, mm/s; tool turning, rad/s.
+/// Straight moves in free space, mm/s.
 pub const FAST: f64 = 600.0;
+/// Straight moves near parts, mm/s.
 pub const SLOW: f64 = 150.0;
+/// Tool turning speed, rad/s.
 pub const TURN: f64 = 3.0;
 /// A held tube farther than this from where the grip holds it has slipped, mm.
 const SLIP_LIMIT: f64 = 2.0;
@@ -19,7 +21,9 @@ const SLIP_LIMIT: f64 = 2.0;
 /// A tool target: the tool centre point and the tool's yaw on the table plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Waypoint {
+    /// Tool centre point, mm, world frame.
     pub at: Point3<f64>,
+    /// Tool yaw on the table plan (the tool's x axis), radians.
     pub yaw: f64,
 }
 
@@ -352,6 +356,7 @@ impl Cell {
         self.run_micros(vec![Micro::Fingers { arm, gap }])
     }
 
+    /// The finger gap that clears a tube of `radius`, mm: the radius plus `FINGER_OPEN_GAP`.
     pub fn finger_open_gap(&self, radius: f64) -> f64 {
         radius + FINGER_OPEN_GAP
     }
@@ -361,6 +366,7 @@ impl Cell {
         self.run_micros(vec![Micro::Jaws { clamp, gap }])
     }
 
+    /// Let the cell run for `seconds` of simulated time with nothing commanded.
     pub fn wait(&mut self, seconds: f64) -> Result<(), String> {
         self.run_micros(vec![Micro::Wait { seconds }])
     }

@@ -41,35 +41,49 @@ pub enum Seen {
     Missing,
 }
 
+/// One tube as observed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TubeSeen {
+    /// The tube's name in the scene.
     pub name: String,
+    /// Where it was seen.
     pub seen: Seen,
+    /// Centre of its axis, mm, world frame (zeros for a missing tube).
     pub centre: [f64; 3],
 }
 
+/// One fastener as observed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FastenerSeen {
+    /// The fastener's name in the scene.
     pub name: String,
     /// How far it stands from where the program believes, mm.
     pub displaced_mm: f64,
+    /// Whether it stands where the program believes (within 0.5 mm), so a plan may use it.
     pub usable: bool,
+    /// Whether its jaws are closed.
     pub closed: bool,
     /// The tube in its seat, if any.
     pub holds: Option<String>,
+    /// Usable and with no tube in or near its seat (the `empty` fact).
     pub empty: bool,
 }
 
+/// One arm as observed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ArmSeen {
+    /// The robot's name in the scene.
     pub name: String,
     /// The tube it holds; `None`: free.
     pub holding: Option<String>,
 }
 
+/// A weld as observed: the two tubes it joins.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct WeldSeen {
+    /// One welded tube's name.
     pub a: String,
+    /// The other welded tube's name.
     pub b: String,
     /// The joint the welded tubes form now (`None`: no joint type).
     pub kind: Option<JointKind>,
@@ -80,9 +94,13 @@ pub struct WeldSeen {
 pub struct Observation {
     /// Simulated time of the observation, s.
     pub time: f64,
+    /// Every tube, in layout order.
     pub tubes: Vec<TubeSeen>,
+    /// Every fastener, in layout order.
     pub fasteners: Vec<FastenerSeen>,
+    /// Every arm, in layout order.
     pub arms: Vec<ArmSeen>,
+    /// Every weld made.
     pub welds: Vec<WeldSeen>,
     /// The domain facts of `OBSERVED_PREDS` that hold, over scene handles.
     #[serde(skip)]

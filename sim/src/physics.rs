@@ -8,17 +8,24 @@ use rapier3d::prelude::*;
 /// What a collider is in the cell, by index into the cell's lists.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Part {
+    /// The table top.
     Table,
+    /// Container `i`'s tray plate.
     Tray(u32),
+    /// Fastener `i`'s fixed cradle pads.
     Pad(u32),
+    /// One of fastener `i`'s kinematic jaws.
     Jaw(u32),
+    /// Tube `i`'s capsule.
     Tube(u32),
     /// Arm `robot`'s link number (0 turret, 1 upper arm, 2 forearm, 3 wrist, 4 tool).
     Link(u32, u32),
+    /// Arm `robot`'s finger number (0 or 1).
     Finger(u32, u32),
 }
 
 impl Part {
+    /// Pack the tag into a collider's `user_data`.
     pub fn encode(self) -> u128 {
         let (k, a, b): (u128, u32, u32) = match self {
             Part::Table => (1, 0, 0),
@@ -32,6 +39,7 @@ impl Part {
         (k << 64) | (u128::from(a) << 32) | u128::from(b)
     }
 
+    /// Read a tag back from `user_data`; `None` if it is not one.
     pub fn decode(v: u128) -> Option<Part> {
         let a = ((v >> 32) & 0xffff_ffff) as u32;
         let b = (v & 0xffff_ffff) as u32;
@@ -48,12 +56,18 @@ impl Part {
     }
 }
 
+/// Collision group of static bodies: the table, trays and clamp pads.
 pub const G_STATIC: Group = Group::GROUP_1;
+/// Collision group of clamp jaws.
 pub const G_JAW: Group = Group::GROUP_2;
+/// Collision group of tubes.
 pub const G_TUBE: Group = Group::GROUP_3;
+/// Collision group of arm links.
 pub const G_ARM: Group = Group::GROUP_4;
+/// Collision group of fingers.
 pub const G_FINGER: Group = Group::GROUP_5;
 
+/// The interaction groups for a collider in group `of`: which other groups it meets.
 pub fn groups(of: Group) -> InteractionGroups {
     let filter = if of == G_STATIC || of == G_JAW {
         G_TUBE | G_ARM | G_FINGER
@@ -67,6 +81,7 @@ pub fn groups(of: Group) -> InteractionGroups {
     InteractionGroups::new(of, filter, InteractionTestMode::And)
 }
 
+/// Convert an f64 nalgebra isometry to rapier's f32 pose.
 pub fn to_pose(p: &Isometry3<f64>) -> Pose {
     let t = p.translation.vector;
     let q = p.rotation.quaternion();
@@ -76,6 +91,7 @@ pub fn to_pose(p: &Isometry3<f64>) -> Pose {
     )
 }
 
+/// Convert rapier's f32 pose to an f64 nalgebra isometry.
 pub fn from_pose(p: &Pose) -> Isometry3<f64> {
     let t = p.translation;
     let q = p.rotation;
@@ -90,25 +106,30 @@ pub fn from_pose(p: &Pose) -> Isometry3<f64> {
     )
 }
 
+/// Convert an f64 nalgebra vector to rapier's f32 vector.
 pub fn vec3(v: Vector3<f64>) -> Vector {
     Vector::new(v.x as f32, v.y as f32, v.z as f32)
 }
 
 /// The physics world with millimetre-scale parameters.
 pub struct Phys {
+    /// Rapier's bodies, colliders, joints and pipeline.
     pub world: PhysicsWorld,
 }
 
 /// One touching or interpenetrating pair seen by the narrow phase.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Touch {
+    /// One part of the pair.
     pub a: Part,
+    /// The other part of the pair.
     pub b: Part,
     /// Smallest signed distance between the shapes, mm (negative: penetration).
     pub dist: f64,
 }
 
 impl Phys {
+    /// A world with gravity −9810 mm/s² along z and time step `dt`, seconds.
     pub fn new(dt: f64) -> Phys {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -9810.0);
@@ -124,10 +145,12 @@ impl Phys {
         Phys { world }
     }
 
+    /// Advance the world by one time step.
     pub fn step(&mut self) {
         self.world.step();
     }
 
+    /// What a collider is, from its user data.
     pub fn part(&self, c: ColliderHandle) -> Option<Part> {
         self.world
             .colliders

@@ -5,21 +5,29 @@
 use crate::config::Fault;
 use serde::Serialize;
 
+/// Something that happened during the run (a grasp, a weld, a fault, a failure), on the simulated clock.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Event {
     /// Simulated time, seconds.
     pub time: f64,
+    /// The 0-based plan step running (`None`: outside any step).
     pub step: Option<usize>,
+    /// The command running when it happened.
     pub command: String,
+    /// What happened, in words.
     pub what: String,
 }
 
 /// The first thing that went wrong; the run stops there.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Failure {
+    /// The 0-based plan step it failed in (`None`: outside any step).
     pub step: Option<usize>,
+    /// The command that failed.
     pub command: String,
+    /// Simulated time of the failure, seconds.
     pub time: f64,
+    /// Why it failed, in words.
     pub reason: String,
     /// The robot whose track the failing command was in.
     pub robot: Option<String>,
@@ -45,54 +53,74 @@ impl std::fmt::Display for Failure {
     }
 }
 
+/// One command a step made, with its simulated start and end.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CommandRecord {
+    /// The call as written, e.g. `weld(r, a, b)`.
     pub call: String,
+    /// Simulated time the command started, seconds.
     pub start: f64,
+    /// Simulated time the command ended, seconds.
     pub end: f64,
     /// `ok`, or why it failed.
     pub outcome: String,
 }
 
+/// A tube's state at the end of a step.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TubeState {
+    /// The tube's name in the scene.
     pub name: String,
     /// `in TRAY`, `clamped in F`, `in F (open)`, `held by ARM`, `loose`, `missing`.
     pub status: String,
+    /// Centre of its axis, mm, world frame.
     pub centre: [f64; 3],
+    /// Direction of its axis on the table plan, degrees from the x axis.
     pub yaw_deg: f64,
     /// Angle of the axis out of the table plane.
     pub tilt_deg: f64,
 }
 
+/// What one plan step did: its commands and the tubes' states after it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct StepRecord {
     /// 0-based plan step (`None`: commands outside any step).
     pub step: Option<usize>,
+    /// The step's commands in the order they ran.
     pub commands: Vec<CommandRecord>,
     /// Tube states when the step ended (or failed).
     pub tubes: Vec<TubeState>,
 }
 
+/// A weld made during the run.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct WeldRecord {
+    /// One welded tube's name.
     pub a: String,
+    /// The other welded tube's name.
     pub b: String,
+    /// Where the weld was made: midway between the axes' closest points, mm, world frame.
     pub point: [f64; 3],
     /// Gap between the tube surfaces when welded, mm.
     pub gap: f64,
+    /// The 0-based plan step that made it.
     pub step: Option<usize>,
 }
 
+/// The type of joint two tubes form.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum JointKind {
+    /// Perpendicular, both ends meeting (`corner90`).
     Corner90,
+    /// Perpendicular, one tube's end on the other's middle (`tee`).
     Tee,
+    /// Parallel, ends meeting (`butt`).
     Butt,
 }
 
 impl JointKind {
+    /// The joint kind a goal predicate names (`corner90`, `tee`, `butt`); `None` for others.
     pub fn from_pred(p: &str) -> Option<JointKind> {
         match p {
             "corner90" => Some(JointKind::Corner90),
@@ -101,6 +129,7 @@ impl JointKind {
             _ => None,
         }
     }
+    /// The predicate name of the kind.
     pub fn name(self) -> &'static str {
         match self {
             JointKind::Corner90 => "corner90",
@@ -113,37 +142,57 @@ impl JointKind {
 /// Two tubes that touch at the end, classified from their poses.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct JointFound {
+    /// One tube's name.
     pub a: String,
+    /// The other tube's name.
     pub b: String,
+    /// The joint type they form (`None`: touching, but no joint type).
     pub kind: Option<JointKind>,
     /// For a tee: the tube whose end meets the other's side.
     pub stem: Option<String>,
+    /// Angle between the axes, 0..90°.
     pub angle_deg: f64,
     /// Distance between the two axes' closest points, mm.
     pub distance_mm: f64,
+    /// Whether the two tubes were welded together.
     pub welded: bool,
+    /// Midpoint of the axes' closest points, mm, world frame.
     pub point: [f64; 3],
 }
 
+/// A joint goal (`corner90`, `tee`, `butt`) judged on the final cell.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GoalCheck {
+    /// The goal as text, e.g. `corner90(a, b)`.
     pub goal: String,
+    /// The joint type the goal asks for.
     pub expected: JointKind,
+    /// The joint type the tubes form at the end (`None`: none).
     pub found: Option<JointKind>,
+    /// Whether the two tubes were welded together.
     pub welded: bool,
+    /// Welded, of the expected type (for a tee, with the goal's stem).
     pub verified: bool,
+    /// Why it is not verified (empty when it is).
     pub note: String,
 }
 
+/// A tube's pose at the end of the run.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FinalPose {
+    /// The tube's name in the scene.
     pub name: String,
+    /// Centre of its axis, mm, world frame.
     pub centre: [f64; 3],
+    /// Direction of its axis on the table plan, degrees from the x axis.
     pub yaw_deg: f64,
+    /// Angle of the axis out of the table plane, degrees.
     pub tilt_deg: f64,
     /// The fastener whose seat this tube was placed in, and the pose error from it.
     pub fixture: Option<String>,
+    /// Distance of the tube's centre from the fixture's target, mm.
     pub error_mm: Option<f64>,
+    /// Angle between the tube's axis and the fixture target's, degrees.
     pub error_deg: Option<f64>,
     /// Whether the error is within the pose tolerance (`None`: not in a fastener).
     pub within_tolerance: Option<bool>,
@@ -152,23 +201,32 @@ pub struct FinalPose {
 /// An `in(tube, place)` goal judged on the final cell.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PlaceCheck {
+    /// The goal as text, e.g. `in(t, f)`.
     pub goal: String,
+    /// Whether the tube physically lies where the program put it.
     pub verified: bool,
+    /// Why it is not verified (empty when it is).
     pub note: String,
 }
 
 /// After the program: clamps opened and the assembly left to settle.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct HoldCheck {
+    /// How long the assembly was left to settle with the clamps open, seconds.
     pub settle_s: f64,
+    /// Largest move of a tube's centre while settling, mm.
     pub max_drift_mm: f64,
+    /// Largest turn of a tube's axis while settling, degrees.
     pub max_drift_deg: f64,
+    /// Whether the assembly stayed within the pose tolerance and passed the lift test.
     pub held: bool,
     /// Tubes lifted with their assembly in the lift test, and how far each rose, mm.
     pub lifted: Vec<(String, f64)>,
+    /// The lift test's notes, `; `-separated.
     pub note: String,
 }
 
+/// The run's overall outcome.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Verdict {
@@ -183,6 +241,7 @@ pub enum Verdict {
 /// What the sandbox draws: the geometry of the cell.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Sketch {
+    /// The table's extent on the plan: lowest and highest (x, y) corners, mm.
     pub table: ([f64; 2], [f64; 2]),
     /// name, base, reach.
     pub robots: Vec<(String, [f64; 2], f64)>,
@@ -194,28 +253,44 @@ pub struct Sketch {
     pub tubes: Vec<(String, f64, f64)>,
 }
 
+/// Everything a run found, for the human table and `--json`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Report {
+    /// The overall outcome.
     pub verdict: Verdict,
+    /// What stopped the run, if anything did.
     pub failure: Option<Failure>,
+    /// Every joint goal, judged.
     pub goals: Vec<GoalCheck>,
     /// `in` goals.
     pub places: Vec<PlaceCheck>,
+    /// Every pair of tubes meeting at an end, classified from the final poses.
     pub joints: Vec<JointFound>,
+    /// Every weld made.
     pub welds: Vec<WeldRecord>,
+    /// The hold check (`None`: not reached).
     pub hold: Option<HoldCheck>,
+    /// Every tube's final pose.
     pub final_poses: Vec<FinalPose>,
+    /// One record per plan step run.
     pub steps: Vec<StepRecord>,
+    /// Every event, in time order.
     pub events: Vec<Event>,
+    /// The faults injected.
     pub faults: Vec<Fault>,
+    /// Simulated time of the whole run, seconds.
     pub sim_time_s: f64,
+    /// Physics steps taken.
     pub physics_steps: u64,
+    /// Physics time step, seconds.
     pub dt: f64,
+    /// The cell's geometry, for drawing.
     pub sketch: Sketch,
     /// The script's error when the program stopped (as the runtime words it).
     pub script_error: Option<String>,
     /// The script line of the failing plan action's call (map it with the source map).
     pub script_line: Option<usize>,
+    /// The motion trace recorded during the run.
     #[serde(skip)]
     pub trace: crate::trace::Trace,
 }
@@ -225,10 +300,12 @@ fn r1(x: f64) -> f64 {
 }
 
 impl Report {
+    /// Whether the verdict is `AllVerified`.
     pub fn all_verified(&self) -> bool {
         self.verdict == Verdict::AllVerified
     }
 
+    /// The report as pretty-printed JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
     }

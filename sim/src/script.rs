@@ -26,6 +26,7 @@ pub fn run(script: &str, scene: &SceneSpec, config: SimConfig) -> Result<Report,
 /// Why a program stopped before its end.
 #[derive(Clone, Debug)]
 pub struct Stopped {
+    /// The runtime error that stopped the program.
     pub error: stdlib::RuntimeError,
     /// The script line of the failing plan action's call (map it with the source map).
     pub script_line: Option<usize>,

@@ -16,24 +16,30 @@ pub const TRACE_HZ: u32 = 30;
 /// recording stops and `truncated` says so.
 pub const TRACE_BUDGET_BYTES: usize = 96 << 20;
 
+/// One collider shape of a body, in the body's frame.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ShapeOut {
     /// `cuboid` (`half`: half extents), `capsule` (`a`, `b`: the axis ends, `radius`) or `ball`
     /// (`radius`), in the body's frame moved by `pose`.
     #[serde(rename = "type")]
     pub kind: &'static str,
+    /// Half extents of a cuboid, mm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub half: Option<[f32; 3]>,
+    /// One end of a capsule's axis, mm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub a: Option<[f32; 3]>,
+    /// The other end of a capsule's axis, mm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub b: Option<[f32; 3]>,
+    /// Radius of a capsule or ball, mm.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f32>,
     /// The shape's pose in its body: `[x, y, z, qx, qy, qz, qw]`.
     pub pose: [f32; 7],
 }
 
+/// One rigid body of the cell and its shapes, as the trace header lists it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BodyOut {
     /// Index of the body in `bodies`; frames list the moving ones in `moving` order.
@@ -48,20 +54,30 @@ pub struct BodyOut {
     pub moves: bool,
     /// The pose at the start: `[x, y, z, qx, qy, qz, qw]`.
     pub pose: [f32; 7],
+    /// Its collider shapes.
     pub shapes: Vec<ShapeOut>,
 }
 
+/// One arm's name and dimensions, mm.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ArmOut {
+    /// The robot's name in the scene.
     pub name: String,
+    /// Where the base axis stands on the table plan, mm.
     pub base: [f64; 2],
+    /// The declared reach, mm.
     pub reach: f64,
+    /// Height of the shoulder axis above the table top, mm.
     pub shoulder_height: f64,
+    /// Upper arm, shoulder to elbow, mm.
     pub upper: f64,
+    /// Forearm, elbow to wrist centre, mm.
     pub fore: f64,
+    /// Wrist centre to tool centre point, mm.
     pub tool: f64,
 }
 
+/// The moving bodies' poses and the arms' state at one instant.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FrameOut {
     /// Simulated time, s.
@@ -76,31 +92,45 @@ pub struct FrameOut {
     pub fingers: Vec<f32>,
 }
 
+/// An event on the trace's clock.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TraceEvent {
+    /// Simulated time, s.
     pub t: f64,
+    /// The 1-based plan step running (`null`: between steps or in the final checks).
     pub step: Option<usize>,
     /// `grasp`, `release`, `weld`, `fault`, `failure`, `log`, `note`.
     pub kind: &'static str,
+    /// What happened, in words.
     pub what: String,
 }
 
 /// The whole trace, serialised as one JSON object.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Trace {
+    /// Always `asmplan-trace`.
     pub format: &'static str,
+    /// The format version, `TRACE_VERSION`.
     pub version: u32,
     /// `mm`, `rad`, `s`, `kg`; z up, the table top at z = 0.
     pub units: [&'static str; 4],
+    /// Frames per second of simulated time, `TRACE_HZ`.
     pub rate_hz: u32,
+    /// Physics time step, s.
     pub dt: f64,
+    /// Every body of the cell, fixed and moving.
     pub bodies: Vec<BodyOut>,
     /// Ids of the bodies that move, the order of every frame's `poses`.
     pub moving: Vec<usize>,
+    /// Each arm's dimensions.
     pub arms: Vec<ArmOut>,
+    /// The frames, in time order.
     pub frames: Vec<FrameOut>,
+    /// The events, in time order.
     pub events: Vec<TraceEvent>,
+    /// Whether frames were dropped because the trace reached `TRACE_BUDGET_BYTES`.
     pub truncated: bool,
+    /// Estimated JSON size of the frames recorded so far, bytes.
     #[serde(skip)]
     pub bytes: usize,
     #[serde(skip)]
@@ -111,6 +141,7 @@ fn r(x: f32, unit: f32) -> f32 {
     ((f64::from(x) / f64::from(unit)).round() * f64::from(unit)) as f32
 }
 
+/// A pose as `[x, y, z, qx, qy, qz, qw]`, rounded to 0.01 mm and 1e-5.
 pub fn pose7(p: &Pose) -> [f32; 7] {
     let t = p.translation;
     let q = p.rotation;
@@ -280,6 +311,7 @@ impl Trace {
         });
     }
 
+    /// The trace as compact JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
     }
