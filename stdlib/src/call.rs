@@ -7,37 +7,63 @@ use crate::scene::{Handle, SceneSpec};
 /// A call of the `Robot` trait (steps are 0-based here, as the trait counts them).
 #[derive(Clone, Debug, PartialEq)]
 pub enum RobotCall {
+    /// `pick_and_place(robot, from, to, object)`.
     PickAndPlace {
+        /// The robot that carries the object.
         robot: Handle,
+        /// The place it is picked from.
         from: Handle,
+        /// The place it is set into.
         to: Handle,
+        /// The object moved.
         object: Handle,
     },
+    /// `offset_x(object, mm)`.
     OffsetX {
+        /// The placed object to shift.
         object: Handle,
+        /// How far along the table's x axis, mm.
         mm: f64,
     },
+    /// `offset_y(object, mm)`.
     OffsetY {
+        /// The placed object to shift.
         object: Handle,
+        /// How far along the table's y axis, mm.
         mm: f64,
     },
+    /// `open(robot, fastener)`.
     Open {
+        /// The robot that opens it.
         robot: Handle,
+        /// The fastener whose clamp opens.
         fastener: Handle,
     },
+    /// `close(robot, fastener)`.
     Close {
+        /// The robot that closes it.
         robot: Handle,
+        /// The fastener whose clamp closes.
         fastener: Handle,
     },
+    /// `weld(robot, a, b)`.
     Weld {
+        /// The robot that welds.
         robot: Handle,
+        /// One tube.
         a: Handle,
+        /// The other tube.
         b: Handle,
     },
+    /// `begin_step(step)`: plan step `step` begins.
     BeginStep(usize),
+    /// `end_step(step)`: plan step `step` ends.
     EndStep(usize),
+    /// `begin_track(step, robot)`: the following commands of the step are `robot`'s.
     BeginTrack {
+        /// The open plan step.
         step: usize,
+        /// The robot whose track begins.
         robot: Handle,
     },
 }

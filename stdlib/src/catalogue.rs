@@ -40,11 +40,17 @@ impl ParamType {
 /// What a catalogue function returns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Returns {
+    /// Returns `()`.
     Nothing,
+    /// Returns an object handle.
     Object,
+    /// Returns a number.
     Number,
+    /// Returns an array of numbers.
     Numbers,
+    /// Returns a string.
     Text,
+    /// Returns a boolean.
     Bool,
 }
 
@@ -153,21 +159,29 @@ pub enum ProgramFn {
     SceneGoal,
 }
 
+/// One parameter of a catalogue function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ParamSpec {
+    /// The parameter's name, as the docs show it.
     pub name: &'static str,
+    /// The type the argument must have.
     pub ty: ParamType,
     /// The unit of a number, e.g. `mm`.
     pub unit: Option<&'static str>,
 }
 
+/// One function of the robot API.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FnSpec {
+    /// The name scripts call it by.
     pub name: &'static str,
     /// Which function it is: callers dispatch on this, never on `name`.
     pub func: Func,
+    /// Its parameters, in call order.
     pub params: &'static [ParamSpec],
+    /// What it returns.
     pub returns: Returns,
+    /// What it does, in Markdown, for `docs/robot-api.md` and messages.
     pub doc: &'static str,
 }
 
@@ -177,6 +191,7 @@ impl FnSpec {
         self.func.group()
     }
 
+    /// The number of parameters.
     pub fn arity(&self) -> usize {
         self.params.len()
     }

@@ -12,12 +12,19 @@ use rhai::{ASTNode, Expr, ParseErrorType, Position};
 
 /// Diagnostic codes of this module (documented in docs/diagnostics.md).
 pub const E_SYNTAX: &str = "E0501";
+/// A call of a function that is not in the robot API.
 pub const E_UNKNOWN_FN: &str = "E0502";
+/// A robot API function called with the wrong number of arguments.
 pub const E_ARITY: &str = "E0503";
+/// A variable that is not a parameter of the action (or a `let` before it).
 pub const E_UNKNOWN_VAR: &str = "E0504";
+/// Something the sandbox forbids: `import`, `eval`, or a program-structure function.
 pub const E_SANDBOX: &str = "E0505";
+/// A literal argument of the wrong type.
 pub const E_ARG_TYPE: &str = "E0506";
+/// Warning: `object("name")` with a name the problem does not declare.
 pub const W_NO_OBJECT: &str = "W0501";
+/// Warning: `attr`/`attr_list` with an attribute no object declares.
 pub const W_NO_ATTR: &str = "W0502";
 
 /// Compile and check every `do` block of the program's domain.

@@ -16,13 +16,15 @@ pub struct Limits {
     pub max_operations: u64,
     /// Nested function calls.
     pub max_call_levels: usize,
-    /// Expression nesting at the top level and inside functions.
+    /// Expression nesting at the top level.
     pub max_expr_depth: usize,
+    /// Expression nesting inside functions.
     pub max_function_expr_depth: usize,
     /// Characters in one string.
     pub max_string_size: usize,
-    /// Elements in one array, entries in one map.
+    /// Elements in one array.
     pub max_array_size: usize,
+    /// Entries in one map.
     pub max_map_size: usize,
     /// Robot commands in one run.
     pub max_robot_calls: usize,
@@ -50,16 +52,24 @@ pub struct ObjHandle(pub Handle);
 /// A converted argument, as the catalogue types it.
 #[derive(Clone, Debug)]
 pub enum Arg {
+    /// An object handle.
     Object(Handle),
+    /// A number.
     Number(f64),
+    /// A whole number.
     Int(i64),
+    /// A string.
     Text(String),
+    /// An object map.
     Map(rhai::Map),
+    /// An array of strings.
     Names(Vec<String>),
+    /// Any value, unconverted.
     Any(Dynamic),
 }
 
 impl Arg {
+    /// The handle of an `Object` argument (`Handle(u32::MAX)` for any other).
     pub fn object(&self) -> Handle {
         if let Arg::Object(h) = self {
             *h
@@ -68,6 +78,7 @@ impl Arg {
         }
     }
 
+    /// The value of a `Number` or `Int` argument (NaN for any other).
     pub fn number(&self) -> f64 {
         if let Arg::Number(x) = self {
             *x
@@ -78,6 +89,7 @@ impl Arg {
         }
     }
 
+    /// The string of a `Text` argument (empty for any other).
     pub fn text(&self) -> &str {
         if let Arg::Text(s) = self { s } else { "" }
     }
@@ -85,6 +97,7 @@ impl Arg {
 
 /// Carries out catalogue calls; the engine only converts arguments.
 pub trait Host {
+    /// Carry out the call of `spec` with converted `args`; `pos` is the call's place in the script.
     fn call(
         &self,
         spec: &'static FnSpec,

@@ -3,12 +3,15 @@
 //! blocks, lowering a plan into a Rhai program with a source map, and a recording robot that
 //! checks a program symbolically. It knows nothing of rapier or terminals.
 
+#![warn(missing_docs)]
+
 pub mod api_doc;
 pub mod call;
 pub mod catalogue;
 pub mod check;
 pub mod codes;
 pub mod engine;
+#[allow(missing_docs)] // documented by its owner after the numeric PDDL work lands
 pub mod geometry;
 pub mod lower;
 pub mod model_scene;

@@ -18,7 +18,9 @@ use planner::{OpId, Plan, Task};
 pub struct Program {
     /// The Rhai script; it declares its scene, so it runs on its own.
     pub script: String,
+    /// Script line → plan step → op → action, for reporting runtime errors.
     pub source_map: SourceMap,
+    /// The scene the script declares.
     pub scene: SceneSpec,
     /// The ops of each plan step in script order (grouped by track, plan order within one).
     pub steps: Vec<Vec<OpId>>,
@@ -35,6 +37,7 @@ pub struct LowerOptions<'a> {
     pub planner: Option<&'a str>,
 }
 
+/// Why a plan could not be lowered.
 #[derive(Clone, Debug, PartialEq)]
 pub enum LowerError {
     /// A `do` block does not check (the diagnostics say where).

@@ -12,13 +12,18 @@ use crate::scene::{Handle, Kind, SceneSpec};
 pub struct Entry {
     /// 0-based plan step, if one was open.
     pub step: Option<usize>,
+    /// The robot whose track it was in, if a track was open.
     pub track: Option<Handle>,
+    /// The call or message.
     pub what: Recorded,
 }
 
+/// What a trace entry records.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Recorded {
+    /// A robot call.
     Call(RobotCall),
+    /// A log message from the script.
     Log(String),
 }
 
@@ -39,6 +44,7 @@ pub struct RecordingRobot {
 }
 
 impl RecordingRobot {
+    /// A cell in the scene's initial state: tubes where its `in` facts put them, fasteners closed.
     pub fn new(scene: &SceneSpec) -> RecordingRobot {
         let n = scene.objects.len();
         let mut location = vec![None; n];
@@ -86,6 +92,7 @@ impl RecordingRobot {
         self.track = None;
     }
 
+    /// Every call and log message so far, in order.
     pub fn trace(&self) -> &[Entry] {
         &self.trace
     }

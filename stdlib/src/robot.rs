@@ -7,10 +7,12 @@ use crate::scene::Handle;
 /// Why a robot command failed; shown with the script line and the plan step.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RobotError {
+    /// What went wrong, in words.
     pub message: String,
 }
 
 impl RobotError {
+    /// An error saying `message`.
     pub fn new(message: impl Into<String>) -> RobotError {
         RobotError {
             message: message.into(),
@@ -24,6 +26,7 @@ impl std::fmt::Display for RobotError {
     }
 }
 
+/// What every `Robot` command returns.
 pub type RobotResult = Result<(), RobotError>;
 
 /// The six generic-level functions of the paper, plus step barriers and logging.

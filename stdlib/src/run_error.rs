@@ -23,10 +23,13 @@ pub enum ErrorKind {
 /// A run error with where it happened in the script. Lines are 1-based script lines.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RuntimeError {
+    /// What kind of error it is.
     pub kind: ErrorKind,
+    /// The error message.
     pub message: String,
     /// The line where the error arose (inside an action function, if it arose there).
     pub line: Option<usize>,
+    /// The column (1-based) where the error arose, when known.
     pub column: Option<usize>,
     /// The line of the outermost call on the way there: in a lowered script, the plan step's
     /// action call. `None` when the error arose at the top level.

@@ -12,16 +12,32 @@ use lang::span::Span;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Origin {
     /// A line of an action's function body: `line` counts from 0 at the first body line.
-    ActionBody { action: ActionId, line: usize },
+    ActionBody {
+        /// The action whose function it is.
+        action: ActionId,
+        /// The line within the body, from 0.
+        line: usize,
+    },
     /// `begin_step(..)` or `end_step(..)` of plan step `step`.
-    Barrier { step: usize },
+    Barrier {
+        /// The plan step.
+        step: usize,
+    },
     /// `track(robot)` in plan step `step`.
-    Track { step: usize, robot: String },
+    Track {
+        /// The plan step.
+        step: usize,
+        /// The script variable holding the robot, as written in the call.
+        robot: String,
+    },
     /// The `index`-th action call of plan step `step` (in script order: grouped by track,
     /// plan order within a track; `Program::steps` lists the ops in this order).
     Op {
+        /// The plan step.
         step: usize,
+        /// The call's position in the step, from 0.
         index: usize,
+        /// The action called.
         action: ActionId,
     },
 }
@@ -41,6 +57,7 @@ pub struct ActionFn {
 /// Script lines (1-based) and what they are, sorted by line.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct SourceMap {
+    /// Each mapped script line and what it is.
     pub lines: Vec<(usize, Origin)>,
     /// Action functions, indexed by `ActionId`.
     pub actions: Vec<ActionFn>,
@@ -49,6 +66,7 @@ pub struct SourceMap {
 /// Where a runtime error sits in the plan.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct Located {
+    /// The plan step (0-based) that was open.
     pub step: Option<usize>,
     /// The op (index in the step, its action) whose call led to the error.
     pub op: Option<(usize, ActionId)>,
