@@ -17,7 +17,9 @@ use crate::suggest;
 /// What `compile` found: the program (when there are no errors) and every diagnostic.
 #[derive(Clone, Debug)]
 pub struct Compiled {
+    /// The checked program; `Some` iff there are no errors.
     pub program: Option<model::Program>,
+    /// Every error and warning found.
     pub diagnostics: Vec<Diagnostic>,
     /// When there are errors: the program as far as it checked (items with errors left out,
     /// the problem empty when it is missing or names no known domain), so that later checks

@@ -5,36 +5,49 @@
 use crate::span::Span;
 use serde::Serialize;
 
+/// How serious a diagnostic is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Severity {
+    /// The input is wrong: no program is produced.
     Error,
+    /// Worth a look, but the program is still produced.
     Warning,
 }
 
 /// A span with a short message shown under it.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Label {
+    /// The source range it points at.
     pub span: Span,
+    /// The text shown under the span (may be empty).
     pub message: String,
 }
 
+/// One problem found in the sources: its code, severity, message, labelled spans and a hint.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Diagnostic {
+    /// Error or warning.
     pub severity: Severity,
     /// Stable code, e.g. `E0101`; documented in `docs/diagnostics.md`.
     pub code: &'static str,
+    /// What is wrong, in one sentence.
     pub message: String,
+    /// The main span and its label.
     pub primary: Label,
+    /// Further spans with their labels (e.g. "first given here").
     pub secondary: Vec<Label>,
+    /// How to fix it, when that is known.
     pub hint: Option<String>,
 }
 
 impl Diagnostic {
+    /// An error with `code` and `message` at `span`.
     pub fn error(code: &'static str, message: impl Into<String>, span: Span) -> Diagnostic {
         Diagnostic::new(Severity::Error, code, message, span)
     }
 
+    /// A warning with `code` and `message` at `span`.
     pub fn warning(code: &'static str, message: impl Into<String>, span: Span) -> Diagnostic {
         Diagnostic::new(Severity::Warning, code, message, span)
     }
@@ -64,6 +77,7 @@ impl Diagnostic {
         self
     }
 
+    /// Add a further span with the text shown under it.
     pub fn with_secondary(mut self, span: Span, message: impl Into<String>) -> Diagnostic {
         self.secondary.push(Label {
             span,
@@ -72,11 +86,13 @@ impl Diagnostic {
         self
     }
 
+    /// Set the hint.
     pub fn with_hint(mut self, hint: impl Into<String>) -> Diagnostic {
         self.hint = Some(hint.into());
         self
     }
 
+    /// Whether the severity is `Error`.
     pub fn is_error(&self) -> bool {
         self.severity == Severity::Error
     }

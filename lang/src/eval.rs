@@ -11,16 +11,20 @@ use crate::model::{
 /// A value of an expression.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Val {
+    /// A number.
     Num(f64),
     /// A vector of `len` (2 or 3) components.
     Vec([f64; 3], u8),
+    /// A boolean.
     Bool(bool),
 }
 
 /// The attribute an object lacks, which made a value unknown.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Missing {
+    /// The object lacking the attribute.
     pub object: ObjectId,
+    /// The attribute it lacks.
     pub attr: AttrId,
 }
 
@@ -74,6 +78,7 @@ impl AttrTable {
         AttrTable { n_objects, values }
     }
 
+    /// The value of attribute `attr` of `object`; `None` when the object lacks it (or its value is neither a number nor a 2- or 3-vector).
     pub fn get(&self, attr: AttrId, object: ObjectId) -> Option<Val> {
         if object.idx() >= self.n_objects {
             return None;
@@ -273,7 +278,9 @@ fn fmt_val(v: Val) -> String {
 
 /// How an expression prints: the names of its terms and attributes.
 pub struct Names<'a> {
+    /// How a term (a parameter or a constant) prints.
     pub term: &'a dyn Fn(Term) -> String,
+    /// Attribute names, indexed by `AttrId`.
     pub attrs: &'a [String],
 }
 
@@ -433,6 +440,7 @@ fn reads_of(e: &Expr, param: u32, out: &mut Vec<AttrId>) -> bool {
 /// distinct set of the attribute values the rule reads of it (objects alike in those are
 /// interchangeable here, so a cell of a thousand equal tubes tries one).
 pub struct RuleEval<'r> {
+    /// The rule being evaluated.
     pub rule: &'r Rule,
     /// `(last parameter read, condition)`, by parameter.
     conds: Vec<(Option<u32>, &'r Expr)>,
@@ -440,6 +448,7 @@ pub struct RuleEval<'r> {
 }
 
 impl<'r> RuleEval<'r> {
+    /// Prepare `rule` for evaluation over `objects`, whose attribute values are in `table`.
     pub fn new(rule: &'r Rule, domain: &Domain, objects: &[Object], table: &AttrTable) -> Self {
         let mut conds: Vec<(Option<u32>, &Expr)> = rule
             .conds

@@ -3,6 +3,7 @@
 //! It does no IO and knows nothing of planning, Rhai, physics, files or terminals.
 
 #![deny(clippy::unwrap_used, clippy::expect_used)]
+#![warn(missing_docs)]
 
 mod ast;
 mod check;
@@ -13,6 +14,7 @@ pub mod eval;
 mod lexer;
 pub mod model;
 mod parser;
+#[allow(missing_docs)] // documented by its owner after the numeric PDDL work lands
 pub mod pddl;
 pub mod prelude;
 pub mod render;

@@ -6,7 +6,9 @@ use crate::span::FileId;
 /// One source text and the name it is shown under in diagnostics.
 #[derive(Clone, Debug)]
 pub struct SourceFile {
+    /// The name shown in diagnostics (a file path, or e.g. `<std::welding>` for a prelude).
     pub name: String,
+    /// The source text.
     pub text: String,
 }
 
@@ -17,10 +19,12 @@ pub struct SourceDb {
 }
 
 impl SourceDb {
+    /// An empty set of texts.
     pub fn new() -> SourceDb {
         SourceDb::default()
     }
 
+    /// Add a text under `name`, returning its id.
     pub fn add(&mut self, name: impl Into<String>, text: impl Into<String>) -> FileId {
         self.files.push(SourceFile {
             name: name.into(),
@@ -29,18 +33,22 @@ impl SourceDb {
         FileId((self.files.len() - 1) as u32)
     }
 
+    /// The file with id `id`.
     pub fn get(&self, id: FileId) -> Option<&SourceFile> {
         self.files.get(id.0 as usize)
     }
 
+    /// The name of file `id` (`<unknown>` for an id not in the set).
     pub fn name(&self, id: FileId) -> &str {
         self.get(id).map_or("<unknown>", |f| f.name.as_str())
     }
 
+    /// The text of file `id` (empty for an id not in the set).
     pub fn text(&self, id: FileId) -> &str {
         self.get(id).map_or("", |f| f.text.as_str())
     }
 
+    /// Every file with its id, in the order added.
     pub fn files(&self) -> impl Iterator<Item = (FileId, &SourceFile)> {
         self.files
             .iter()
@@ -69,6 +77,7 @@ pub struct LineIndex {
 const BLOCK: usize = 256;
 
 impl LineIndex {
+    /// Index the lines of `text`.
     pub fn new(text: &str) -> LineIndex {
         let bytes = text.as_bytes();
         let mut chars_before_block = Vec::with_capacity(bytes.len() / BLOCK + 1);
