@@ -47,7 +47,7 @@ pub struct Grasp {
 pub struct ArmRig {
     /// The arm as laid out from the scene.
     pub geom: RobotGeom,
-    /// Link lengths sized for the arm's work.
+    /// The arm's dimensions, derived from its base and reach.
     pub dims: ArmDims,
     /// Current joint angles, radians.
     pub joints: Joints,
@@ -117,7 +117,7 @@ pub struct Cell {
     pub command: String,
     /// Events so far, in time order.
     pub events: Vec<Event>,
-    /// One record per plan step run.
+    /// What each plan step did so far (commands outside steps get records of their own).
     pub records: Vec<StepRecord>,
     /// The trace frames and events recorded for replay.
     pub trace: Trace,

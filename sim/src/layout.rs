@@ -127,13 +127,13 @@ pub struct PlanPose {
 /// The whole cell's geometry, read from a scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Layout {
-    /// The robots.
+    /// Every robot object of the scene, in scene order.
     pub robots: Vec<RobotGeom>,
-    /// The containers.
+    /// Every container object of the scene, in scene order.
     pub containers: Vec<ContainerGeom>,
-    /// The fasteners.
+    /// Every fastener object of the scene, in scene order.
     pub fasteners: Vec<FastenerGeom>,
-    /// The tubes.
+    /// Every tube object of the scene, in scene order.
     pub tubes: Vec<TubeGeom>,
 }
 

@@ -100,7 +100,7 @@ pub struct Observation {
     pub fasteners: Vec<FastenerSeen>,
     /// Every arm, in layout order.
     pub arms: Vec<ArmSeen>,
-    /// Every weld made.
+    /// Every weld that joins two tubes now.
     pub welds: Vec<WeldSeen>,
     /// The domain facts of `OBSERVED_PREDS` that hold, over scene handles.
     #[serde(skip)]

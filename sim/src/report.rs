@@ -222,7 +222,7 @@ pub struct HoldCheck {
     pub held: bool,
     /// Tubes lifted with their assembly in the lift test, and how far each rose, mm.
     pub lifted: Vec<(String, f64)>,
-    /// The lift test's notes, `; `-separated.
+    /// The lift test's notes (`; `-separated), or why the check failed.
     pub note: String,
 }
 
@@ -268,11 +268,11 @@ pub struct Report {
     pub joints: Vec<JointFound>,
     /// Every weld made.
     pub welds: Vec<WeldRecord>,
-    /// The hold check (`None`: not reached).
+    /// The hold check (`None`: not run, because the run failed or made no weld).
     pub hold: Option<HoldCheck>,
     /// Every tube's final pose.
     pub final_poses: Vec<FinalPose>,
-    /// One record per plan step run.
+    /// What each plan step did (commands outside steps get records of their own).
     pub steps: Vec<StepRecord>,
     /// Every event, in time order.
     pub events: Vec<Event>,
