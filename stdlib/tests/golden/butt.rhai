@@ -54,17 +54,17 @@ let right = object("right");
 
 // ---- plan: 3 steps ----
 
-// step 1 of 3: PickAndPlace(arm, tray, f2, left)
+// step 1 of 3: PickAndPlace(arm, tray, f1, left)
 begin_step(1);
-PickAndPlace(arm, tray, f2, left);
+PickAndPlace(arm, tray, f1, left);
 end_step(1);
 
-// step 2 of 3: PickAndPlace(arm, tray, f1, right)
+// step 2 of 3: PickAndPlace(arm, tray, f2, right)
 begin_step(2);
-PickAndPlace(arm, tray, f1, right);
+PickAndPlace(arm, tray, f2, right);
 end_step(2);
 
-// step 3 of 3: WeldButt(arm, left, right, f2, f1)
+// step 3 of 3: WeldButt(arm, left, right, f1, f2)
 begin_step(3);
-WeldButt(arm, left, right, f2, f1);
+WeldButt(arm, left, right, f1, f2);
 end_step(3);
