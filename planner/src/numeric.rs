@@ -263,16 +263,18 @@ impl<'p> Explainer<'p> {
         let mut parts = Vec::new();
         let mut at = Vec::new();
         for (fact, objs, why) in &best.failed {
-            match why {
-                Some(why) => parts.push(format!("`{fact}` is false: {why}")),
-                None => parts.push(format!("`{fact}` is not in init and no action adds it")),
-            }
+            let part = match why {
+                Some(why) => format!("`{fact}` is false: {why}"),
+                None => format!("`{fact}` is not in init and no action adds it"),
+            };
+            // Labelled at the declaration of the fact's last object (the fastener, the place).
             if let Some(&o) = objs.last() {
                 let span = self.program.problem.object(o).span;
                 if !at.iter().any(|(s, _)| *s == span) {
-                    at.push((span, format!("`{fact}` is false")));
+                    at.push((span, part.clone()));
                 }
             }
+            parts.push(part);
         }
         Some(StaticReason {
             text: format!(

@@ -152,3 +152,67 @@ fn derived_facts_equal_the_geometry_modules_on_random_cells() {
     }
     assert!(positives > 20, "the cells have joints to find: {positives}");
 }
+
+/// The planner's side of the geometry (the plan relations `std::welding` derives) and the
+/// sandbox's side (closest points of the clamped tubes' axes in space, `geometry::classify`,
+/// which `sim::judge` calls) name the same joint for exact joints at any pose.
+#[test]
+fn the_plan_relations_and_the_sandboxs_judge_agree_on_random_exact_joints() {
+    let mut rng = Lcg(1515);
+    for case in 0..300 {
+        let size = |rng: &mut Lcg| TubeSize {
+            length: 150.0 + rng.next() * 350.0,
+            diameter: rng.pick(&[20.0, 25.0]),
+        };
+        let (a, b) = (size(&mut rng), size(&mut rng));
+        let fa = Clamp {
+            at: [rng.next() * 800.0 - 400.0, rng.next() * 800.0 - 400.0],
+            angle_deg: rng.next() * 360.0,
+        };
+        let u = geometry::dir(fa.angle_deg);
+        let n = [-u[1], u[0]];
+        let kind = rng.pick(&[
+            geometry::Joint::Corner90,
+            geometry::Joint::Tee,
+            geometry::Joint::Butt,
+        ]);
+        let (along, side, turn) = match kind {
+            geometry::Joint::Corner90 => (
+                a.length / 2.0 + b.diameter / 2.0,
+                b.length / 2.0 - a.diameter / 2.0,
+                rng.pick(&[90.0, 270.0]),
+            ),
+            geometry::Joint::Tee => (a.length / 2.0 + b.diameter / 2.0, 0.0, 90.0),
+            geometry::Joint::Butt => ((a.length + b.length) / 2.0, 0.0, rng.pick(&[0.0, 180.0])),
+        };
+        let fb = Clamp {
+            at: [
+                fa.at[0] + u[0] * along - n[0] * side,
+                fa.at[1] + u[1] * along - n[1] * side,
+            ],
+            angle_deg: fa.angle_deg + turn,
+        };
+        let plan = [
+            geometry::corner90(fa, a, fb, b),
+            geometry::tee(fa, a, fb, b),
+            geometry::butt(fa, a, fb, b),
+        ];
+        let (judged, stem, m) = geometry::classify(
+            &geometry::clamped_segment(fa, a, 40.0),
+            &geometry::clamped_segment(fb, b, 40.0),
+        );
+        let want = match kind {
+            geometry::Joint::Corner90 => [true, false, false],
+            geometry::Joint::Tee => [false, true, false],
+            geometry::Joint::Butt => [false, false, true],
+        };
+        assert_eq!(
+            plan, want,
+            "case {case}: {kind:?} {fa:?} {a:?} {fb:?} {b:?}"
+        );
+        assert_eq!(judged, Some(kind), "case {case}: the judge: {m:?}");
+        if kind == geometry::Joint::Tee {
+            assert_eq!(stem, Some(true), "case {case}: a is the stem");
+        }
+    }
+}

@@ -220,3 +220,40 @@ fn any_timeout_is_accepted_or_refused_clearly() {
         stdout(&o)
     );
 }
+
+/// A fastener moved out of the arm's reach: `plan` and `run` say so before any simulation,
+/// naming the fastener, the fact and the numbers, with the fastener's declaration labelled.
+#[test]
+fn a_fastener_out_of_reach_is_a_located_no_plan_reason_with_the_numbers() {
+    let src = std::fs::read_to_string(crate::support::root().join("examples/corner_derived.asm"))
+        .expect("example");
+    // The whole corner 300 mm further from the arm: f2 ends up 902.25 mm from its base.
+    let moved = src
+        .replace("at: [0, 0], angle: 0", "at: [0, 300], angle: 0")
+        .replace("at: [162.5, 137.5]", "at: [162.5, 437.5]");
+    assert_ne!(moved, src, "the example has the fasteners this test moves");
+    let dir = std::env::temp_dir().join(format!("asmplan-cli-reach-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("far.asm");
+    std::fs::write(&file, moved).expect("write");
+    let path = file.to_str().expect("utf-8");
+    for cmd in ["plan", "run"] {
+        let o = asmplan(&[cmd, path, "--color", "never"]);
+        assert_eq!(code(&o), 3, "{cmd}: {}{}", stdout(&o), stderr(&o));
+        let err = stderr(&o);
+        assert!(err.contains("E0601"), "{cmd}: {err}");
+        assert!(err.contains("`reach(arm, f2)` is false"), "{cmd}: {err}");
+        assert!(
+            err.contains("`distance(arm.base, f2.at)` is 902.25 and `arm.reach` is 900"),
+            "{cmd}: {err}"
+        );
+        assert!(
+            err.contains("f2: fastener { at: [162.5, 437.5], angle: 90 };"),
+            "{cmd}: f2's declaration is labelled: {err}"
+        );
+        assert!(
+            !stdout(&o).contains("simulated"),
+            "{cmd}: nothing simulated"
+        );
+    }
+}
