@@ -9,12 +9,14 @@
 mod cond;
 mod domain;
 mod lexer;
+mod numeric;
 mod problem;
 mod reader;
 mod requirements;
 mod sexp;
 mod write;
 
+pub use numeric::{as_strips, derived_facts};
 pub use write::{Names, write};
 
 use crate::diagnostic::{Diagnostic, has_errors};

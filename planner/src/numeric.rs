@@ -6,7 +6,7 @@
 use std::borrow::Cow;
 
 use lang::eval::{AttrTable, RuleEval, holds};
-use lang::model::{Action, GroundAtom, ObjectId, Program};
+use lang::model::{Action, ObjectId, Program};
 
 use crate::fxhash::FxHashSet as HashSet;
 
@@ -16,49 +16,8 @@ pub fn with_derived(program: &Program) -> Cow<'_, Program> {
     if program.domain.rules.is_empty() {
         return Cow::Borrowed(program);
     }
-    let table = AttrTable::new(program);
-    let objects = &program.problem.objects;
-    let mut have: HashSet<(u32, Vec<ObjectId>)> = program
-        .problem
-        .init
-        .iter()
-        .map(|a| (a.pred.0, a.args.clone()))
-        .collect();
-    let mut added: Vec<GroundAtom> = Vec::new();
-    for rule in &program.domain.rules {
-        let eval = RuleEval::new(rule, &program.domain, objects, &table);
-        let domains: Vec<Vec<ObjectId>> = rule.params[..rule.head.min(rule.params.len())]
-            .iter()
-            .map(|p| program.objects_of(p.ty))
-            .collect();
-        if domains.iter().any(Vec::is_empty) {
-            continue;
-        }
-        // Every head tuple, odometer order (deterministic).
-        let mut at = vec![0usize; domains.len()];
-        let mut head: Vec<ObjectId> = domains.iter().map(|d| d[0]).collect();
-        'tuples: loop {
-            if eval.holds(&head, &table) && have.insert((rule.pred.0, head.clone())) {
-                added.push(GroundAtom {
-                    pred: rule.pred,
-                    args: head.clone(),
-                    span: rule.span,
-                });
-            }
-            let mut k = domains.len();
-            while k > 0 {
-                k -= 1;
-                at[k] += 1;
-                if at[k] < domains[k].len() {
-                    head[k] = domains[k][at[k]];
-                    continue 'tuples;
-                }
-                at[k] = 0;
-                head[k] = domains[k][0];
-            }
-            break;
-        }
-    }
+    // One enumeration for the planner and for PDDL export, so both see the same task.
+    let added = lang::pddl::derived_facts(program);
     let mut out = program.clone();
     out.problem.init.extend(added);
     Cow::Owned(out)
@@ -520,7 +479,9 @@ mod tests {
                 crate::render_why(&program, &task, &why),
                 crate::outcome_diagnostic(&program, &task, &why),
             ),
-            other => panic!("expected no plan, got {other:?}"),
+            other @ (crate::Outcome::Solved { .. } | crate::Outcome::LimitReached { .. }) => {
+                panic!("expected no plan, got {other:?}")
+            }
         }
     }
 

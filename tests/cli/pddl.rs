@@ -121,6 +121,54 @@ fn every_example_exported_grounds_to_the_same_task() {
     assert!(n_ops > 20, "the examples ground to {n_ops} operators");
 }
 
+/// Numbers on the way out: derived facts join `:init` and an action's numeric conditions become
+/// a static `-numeric-ok` predicate over the parameters they read, so the PDDL task grounds to
+/// the `.asm` task.
+#[test]
+fn numeric_conditions_and_derived_facts_export_as_strips() {
+    let src = "domain d {
+        type robot, spot;
+        pred near(robot, spot);
+        pred done(spot);
+        derive near(r: robot, s: spot) when distance(r.base, s.at) <= r.reach;
+        action Visit(r: robot, s: spot) { pre near(r, s), s.at.x >= 0; eff done(s); }
+    }
+    problem p: d {
+        objects {
+            arm: robot { base: [0, 0], reach: 100 };
+            a: spot { at: [60, 80] };
+            b: spot { at: [-10, 0] };
+            c: spot { at: [101, 0] };
+        }
+        goal { done(a); }
+    }";
+    let dir = temp_dir("numeric");
+    fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join("numeric.asm");
+    fs::write(&path, src).expect("write");
+    let direct = compile_asm(&path);
+    let (domain, problem) = lang::pddl::write(&direct);
+    assert!(domain.contains("(visit-numeric-ok ?x1 - spot)"), "{domain}");
+    assert!(
+        domain.contains("(and (near ?r ?s) (visit-numeric-ok ?s))"),
+        "{domain}"
+    );
+    // a and b are within reach; a and c lie at x >= 0.
+    for fact in [
+        "(near arm a)",
+        "(near arm b)",
+        "(visit-numeric-ok a)",
+        "(visit-numeric-ok c)",
+    ] {
+        assert!(problem.contains(fact), "{fact} in\n{problem}");
+    }
+    for fact in ["(near arm c)", "(visit-numeric-ok b)"] {
+        assert!(!problem.contains(fact), "{fact} not in\n{problem}");
+    }
+    let back = read_pddl(&domain, &problem);
+    assert_eq!(task_strings(&direct), task_strings(&back));
+}
+
 #[test]
 fn export_writes_both_files_and_refuses_to_overwrite() {
     let dir = temp_dir("export");

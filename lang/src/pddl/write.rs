@@ -2,7 +2,8 @@
 //! and `:equality` declared only when used). Names are lower-cased and made valid and unique
 //! per kind; `uses` resources become `; asmplan: uses ?r` comments, which other planners
 //! ignore (sequential plans need no encoding of them) and `pddl::read` turns back into `uses`.
-//! `do` blocks and object attributes have no PDDL meaning and are not written.
+//! `do` blocks and object attributes have no PDDL meaning and are not written; what attributes
+//! decide (derived facts, numeric conditions) is written as STRIPS facts (`pddl/numeric.rs`).
 
 use crate::model::{ActionId, Condition, Literal, ObjectId, Program, Term, TypeId};
 use std::collections::BTreeSet;
@@ -10,6 +11,8 @@ use std::fmt::Write as _;
 
 /// The domain text and the problem text.
 pub fn write(program: &Program) -> (String, String) {
+    // Derived facts and numeric conditions as plain STRIPS (pddl/numeric.rs).
+    let program = &*super::numeric::as_strips(program);
     let names = Names::new(program);
     (domain(program, &names), problem(program, &names))
 }
