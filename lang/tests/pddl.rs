@@ -243,15 +243,19 @@ fn unsupported_sections_and_numeric_fluents() {
     assert_eq!(
         codes,
         vec![
-            "W0401 d1:43",
-            "E0405 d2:33",
+            // `:numeric-fluents` is read in part: `fuel` is an attribute of one object, so
+            // `(fuel)` lacks its argument; the effect that changes it is refused.
             "E0405 d3:3",
             "E0405 d4:3",
-            "E0405 d5:43",
+            "E0409 d5:46",
             "E0405 d5:64",
-            "E0405 p1:40",
+            "E0404 p1:40",
             "E0405 p1:53"
         ],
+        "{out}"
+    );
+    assert!(
+        out.contains("`increase` changes the numeric function `fuel`"),
         "{out}"
     );
     assert!(out.contains("a durative action is not supported"), "{out}");

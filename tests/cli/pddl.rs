@@ -365,3 +365,102 @@ fn corpus_problems_written_and_read_back_ground_to_the_same_task() {
         );
     }
 }
+
+const LOAD_DOMAIN: &str = "(define (domain load)
+  (:requirements :strips :typing :numeric-fluents)
+  (:types truck package)
+  (:functions (capacity ?t - truck) - number (weight ?p - package) - number)
+  (:predicates (loaded ?p - package ?t - truck) (free ?p - package))
+  (:action load
+    :parameters (?p - package ?t - truck)
+    :precondition (and (free ?p) (<= (weight ?p) (capacity ?t))
+                       (not (> (* 2 (weight ?p)) (+ (capacity ?t) 1))))
+    :effect (and (loaded ?p ?t) (not (free ?p)))))
+";
+
+const LOAD_PROBLEM: &str = "(define (problem two) (:domain load)
+  (:objects small big - truck light heavy - package)
+  (:init (free light) (free heavy)
+         (= (capacity small) 10) (= (capacity big) 90)
+         (= (weight light) 5) (= (weight heavy) 50))
+  (:goal (loaded light small)))
+";
+
+/// PDDL numeric functions of one object that no action changes are read as attributes, and
+/// comparisons over them in preconditions filter the groundings as `.asm` conditions do.
+#[test]
+fn static_numeric_functions_are_read_as_attributes() {
+    let program = read_pddl(LOAD_DOMAIN, LOAD_PROBLEM);
+    assert_eq!(program.domain.attrs, ["capacity", "weight"]);
+    let check = planner::numeric::NumCheck::new(&program);
+    let action = &program.domain.actions[0];
+    let obj = |n: &str| program.problem.object_named(n).expect("object");
+    let mut allowed = Vec::new();
+    for p in ["light", "heavy"] {
+        for t in ["small", "big"] {
+            if check.holds(action, &[obj(p), obj(t)]) {
+                allowed.push(format!("{p} in {t}"));
+            }
+        }
+    }
+    // heavy in small: 50 > 10. heavy in big: 2·50 > 90 + 1, refused by the negated test.
+    assert_eq!(allowed, ["light in small", "light in big"]);
+    let task = planner::ground(&program).expect("grounds");
+    let ops: Vec<String> = task
+        .ops
+        .iter()
+        .map(|o| program.fmt_action(o.action, &o.args))
+        .collect();
+    assert_eq!(
+        ops,
+        ["load(light, small)"],
+        "the goal's only relevant operator"
+    );
+    // Exported again, the conditions become static facts: the same task.
+    let (domain, problem) = lang::pddl::write(&program);
+    assert!(
+        problem.contains("(load-numeric-ok light small)"),
+        "{problem}"
+    );
+    assert!(
+        !problem.contains("(load-numeric-ok heavy big)"),
+        "{problem}"
+    );
+    assert_eq!(
+        task_strings(&program),
+        task_strings(&read_pddl(&domain, &problem))
+    );
+}
+
+/// A numeric fluent an action changes, or a function of two objects, is refused where it is.
+#[test]
+fn changing_numeric_fluents_are_refused_at_their_place() {
+    let domain = LOAD_DOMAIN
+        .replace(
+            "(weight ?p - package) - number)",
+            "(weight ?p - package) - number (dist ?a ?b - truck))",
+        )
+        .replace(
+            ":effect (and (loaded ?p ?t)",
+            ":effect (and (increase (capacity ?t) 1) (loaded ?p ?t)",
+        );
+    let mut db = SourceDb::new();
+    let d = db.add("domain.pddl", domain.as_str());
+    let p = db.add("problem.pddl", LOAD_PROBLEM);
+    let (program, diags) = lang::pddl::read(&db, d, p);
+    assert!(program.is_none());
+    let text = lang::render_text(&db, &diags, false);
+    assert!(
+        text.contains("`increase` changes the numeric function `capacity`"),
+        "{text}"
+    );
+    assert!(
+        text.contains("domain.pddl:10:"),
+        "located at the effect: {text}"
+    );
+    assert!(
+        text.contains("the numeric function `dist` of 2 arguments is not supported"),
+        "{text}"
+    );
+    assert!(text.contains("E0405"), "{text}");
+}

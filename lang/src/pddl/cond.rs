@@ -1,6 +1,7 @@
 //! Atoms, preconditions, goals and effects: conjunctions of literals and (in)equalities.
-//! Disjunction, implication, quantifiers, conditional effects, preferences and numeric
-//! expressions are refused by name at their place; cost increments are dropped.
+//! Numeric comparisons over functions read as attributes go to the action's `num_pre`
+//! (`pddl/numeric.rs`). Disjunction, implication, quantifiers, conditional effects, preferences
+//! and numeric effects are refused by name at their place; cost increments are dropped.
 
 use crate::model::{Atom, Condition, Literal, ObjectId, Param, Term, TypeId};
 use crate::pddl::reader::{Feature, Reader};
@@ -30,6 +31,9 @@ impl Reader {
                 if let Some(c) = self.equality(items, s.span(), params, true) {
                     out.push(c);
                 }
+            }
+            Some(head) if Reader::is_comparison(head) => {
+                self.numeric_comparison(head, items, s.span(), params, false);
             }
             Some(head) => {
                 if !self.refuse_condition(head, items, s.span())
@@ -62,6 +66,9 @@ impl Reader {
                     ":disjunctive-preconditions",
                     inner.span(),
                 );
+            }
+            Some(head) if Reader::is_comparison(head) => {
+                self.numeric_comparison(head, items, inner.span(), params, true);
             }
             Some(head) => {
                 if !self.refuse_condition(head, items, inner.span()) {
@@ -120,8 +127,8 @@ impl Reader {
             self.error("E0409", "`=` takes two arguments", span);
             return None;
         };
-        if a.list().is_some() || b.list().is_some() {
-            self.unsupported("a numeric comparison", ":numeric-fluents", span);
+        if a.list().is_some() || b.list().is_some() || a.word().is_some_and(is_number) {
+            self.numeric_comparison("=", items, span, params, !equal);
             return None;
         }
         let a = self.term(a, params, None);
@@ -176,7 +183,12 @@ impl Reader {
     }
 
     /// A variable (in an action) or an object name; `want` is the expected type, checked.
-    fn term(&mut self, s: &Sexp, params: Option<&[Param]>, want: Option<TypeId>) -> Option<Term> {
+    pub(super) fn term(
+        &mut self,
+        s: &Sexp,
+        params: Option<&[Param]>,
+        want: Option<TypeId>,
+    ) -> Option<Term> {
         let Some(w) = s.word() else {
             self.malformed("a variable or an object name", s);
             return None;
@@ -273,6 +285,11 @@ impl Reader {
                 }
             },
             Some("increase") if self.is_cost_increase(items) => return,
+            Some(head @ ("increase" | "decrease" | "assign" | "scale-up" | "scale-down"))
+                if self.numeric_effect(head, items, s.span()) =>
+            {
+                return;
+            }
             Some(head) => {
                 let refused = match head {
                     "when" => Some(("`when` (a conditional effect)", ":conditional-effects")),
@@ -325,4 +342,8 @@ impl Reader {
         }
         is_total
     }
+}
+
+fn is_number(w: &str) -> bool {
+    w.parse::<f64>().is_ok()
 }

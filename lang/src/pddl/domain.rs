@@ -186,7 +186,8 @@ impl Reader {
         }
     }
 
-    /// Only action-cost functions are accepted (and ignored); other functions are numeric fluents.
+    /// Action-cost functions are accepted (and ignored); a function of one object is read as an
+    /// attribute (`pddl/numeric.rs`); any other is refused at its place.
     fn functions(&mut self, items: &[Sexp]) {
         let mut i = 1;
         while let Some(f) = items.get(i) {
@@ -203,11 +204,7 @@ impl Reader {
                             .hint = Some("declare `:action-costs`; its effects and `:metric` are dropped".to_string());
                     }
                 }
-                Some(_) if self.costs => {}
-                Some(name) => {
-                    let what = format!("the numeric function `{name}`");
-                    self.unsupported(&what, ":numeric-fluents", f.span());
-                }
+                Some(_) => self.numeric_function(f),
                 None => self.malformed("a function declaration such as `(total-cost)`", f),
             }
         }
@@ -272,7 +269,9 @@ impl Reader {
                 ":parameters" => {}
                 ":precondition" => {
                     let params = action.params.clone();
+                    self.num_pre.clear();
                     self.precondition(v, Some(&params), &mut action.pre);
+                    action.num_pre.append(&mut self.num_pre);
                 }
                 ":effect" => {
                     let params = action.params.clone();

@@ -169,3 +169,242 @@ pub fn as_strips(program: &Program) -> Cow<'_, Program> {
     }
     Cow::Owned(out)
 }
+
+// ---- Numbers on the way in: functions of one object as attributes ----
+
+use crate::model::{AttrId, BinOp, CmpOp, NumCond, Param, TypeId, Value};
+use crate::pddl::reader::Reader;
+use crate::pddl::sexp::Sexp;
+use crate::span::Span;
+
+impl Reader {
+    /// `(f ?x - t)` in `(:functions …)`: an attribute `f` of objects of type `t`, set in `:init`
+    /// by `(= (f o) 3.5)` and read in preconditions; no action may change it. A function of no
+    /// object, or of several, has no attribute form and is refused at its place (ignored with
+    /// `:action-costs`, as a cost function).
+    pub(super) fn numeric_function(&mut self, f: &Sexp) {
+        let parts = f.list().unwrap_or_default();
+        let Some((name, name_span)) = parts
+            .first()
+            .and_then(|n| self.plain_name(n, "a function name"))
+        else {
+            return;
+        };
+        let params = self.typed_list(parts.get(1..).unwrap_or_default(), true);
+        if params.len() != 1 && self.costs {
+            return; // A cost function (`:action-costs`): ignored with its increments.
+        }
+        if params.len() != 1 {
+            let d = self.error(
+                "E0405",
+                format!(
+                    "the numeric function `{name}` of {} arguments is not supported",
+                    params.len()
+                ),
+                f.span(),
+            );
+            d.primary.message = "unsupported".to_string();
+            d.hint = Some(
+                "asmplan reads a numeric function of exactly one object, as that object's attribute (e.g. `(capacity ?t - truck)`)".to_string(),
+            );
+            return;
+        }
+        let ty = self.resolve_type(&params[0].ty, false).unwrap_or(TypeId(0));
+        if let Some(&(_, _, first)) = self.functions.get(&name) {
+            self.duplicate("function", &name, name_span, first);
+            return;
+        }
+        let attr = AttrId(self.domain.attrs.len() as u32);
+        self.domain.attrs.push(name.clone());
+        self.functions.insert(name, (attr, ty, f.span()));
+    }
+
+    /// Whether `head` is a numeric comparison.
+    pub(super) fn is_comparison(head: &str) -> bool {
+        matches!(head, "<" | "<=" | ">" | ">=")
+    }
+
+    /// `(< a b)` and the like (also `(= a b)` over numbers) in an action's precondition: a
+    /// numeric condition of the action, `negated` under `not`. In a goal: refused.
+    pub(super) fn numeric_comparison(
+        &mut self,
+        head: &str,
+        items: &[Sexp],
+        span: Span,
+        params: Option<&[Param]>,
+        negated: bool,
+    ) {
+        let Some(params) = params else {
+            self.unsupported(
+                "a numeric comparison in a goal",
+                "an action's precondition",
+                span,
+            );
+            return;
+        };
+        let op = match head {
+            "<" => CmpOp::Lt,
+            "<=" => CmpOp::Le,
+            ">" => CmpOp::Gt,
+            ">=" => CmpOp::Ge,
+            _ => CmpOp::Eq,
+        };
+        let [_, a, b] = items else {
+            self.error("E0409", format!("`{head}` takes two arguments"), span);
+            return;
+        };
+        let (Some(a), Some(b)) = (self.numeric_expr(a, params), self.numeric_expr(b, params))
+        else {
+            return;
+        };
+        let mut expr = Expr::Compare(op, Box::new(a), Box::new(b), None);
+        if negated {
+            expr = Expr::Not(Box::new(expr));
+        }
+        self.num_pre.push(NumCond { expr, span });
+    }
+
+    /// A number, `(f ?x)` of a function read as an attribute, or `+ - * /` over them.
+    fn numeric_expr(&mut self, s: &Sexp, params: &[Param]) -> Option<Expr> {
+        if let Some(w) = s.word() {
+            return match w.parse::<f64>() {
+                Ok(n) if n.is_finite() => Some(Expr::Number(n)),
+                Ok(_) | Err(_) => {
+                    self.malformed("a number or a numeric expression such as `(weight ?p)`", s);
+                    None
+                }
+            };
+        }
+        let items = s.list().unwrap_or_default();
+        let Some(head) = s.head() else {
+            self.malformed("a numeric expression such as `(weight ?p)`", s);
+            return None;
+        };
+        let args = items.get(1..).unwrap_or_default();
+        let op = match head {
+            "+" => Some(BinOp::Add),
+            "-" => Some(BinOp::Sub),
+            "*" => Some(BinOp::Mul),
+            "/" => Some(BinOp::Div),
+            _ => None,
+        };
+        if let Some(op) = op {
+            let mut vals = Vec::new();
+            for a in args {
+                vals.push(self.numeric_expr(a, params)?);
+            }
+            return match (op, vals.len()) {
+                (BinOp::Sub, 1) => vals.pop().map(|v| Expr::Neg(Box::new(v))),
+                (BinOp::Add | BinOp::Mul, n) if n >= 2 => vals
+                    .into_iter()
+                    .reduce(|x, y| Expr::Binary(op, Box::new(x), Box::new(y))),
+                (BinOp::Sub | BinOp::Div, 2) => {
+                    let y = vals.pop()?;
+                    let x = vals.pop()?;
+                    Some(Expr::Binary(op, Box::new(x), Box::new(y)))
+                }
+                _ => {
+                    self.error(
+                        "E0409",
+                        format!("`{head}` given {} arguments", args.len()),
+                        s.span(),
+                    );
+                    None
+                }
+            };
+        }
+        let Some(&(attr, ty, decl)) = self.functions.get(head) else {
+            let d = self.error(
+                "E0404",
+                format!("`{head}` is not a numeric function of this domain"),
+                s.span(),
+            );
+            d.hint = Some(
+                "declare it in `(:functions …)` with one typed argument; numbers, `+ - * /` and functions make a numeric expression".to_string(),
+            );
+            return None;
+        };
+        let [arg] = args else {
+            let d = self.error(
+                "E0409",
+                format!("`{head}` takes 1 argument, found {}", args.len()),
+                s.span(),
+            );
+            d.secondary.push(crate::diagnostic::Label {
+                span: decl,
+                message: "declared here".to_string(),
+            });
+            return None;
+        };
+        let term = self.term(arg, Some(params), Some(ty))?;
+        Some(Expr::Attr(term, attr))
+    }
+
+    /// `(= (f o) 3.5)` in `:init` for a function read as an attribute: `o.f` is 3.5. `false`
+    /// when `f` is not such a function (the caller says what it is).
+    pub(super) fn init_function(&mut self, items: &[Sexp], span: Span) -> bool {
+        let Some(target) = items.get(1) else {
+            return false;
+        };
+        let Some(name) = target.head() else {
+            return false;
+        };
+        let Some(&(_, ty, _)) = self.functions.get(name) else {
+            return false;
+        };
+        let name = name.to_string();
+        let (Some([_, obj]), Some(value)) = (target.list(), items.get(2)) else {
+            self.malformed(
+                "`(= (FUNCTION OBJECT) NUMBER)`",
+                &Sexp::List(items.to_vec(), span),
+            );
+            return true;
+        };
+        let Some(n) = value
+            .word()
+            .and_then(|w| w.parse::<f64>().ok())
+            .filter(|n| n.is_finite())
+        else {
+            self.malformed("a number", value);
+            return true;
+        };
+        let Some(Term::Object(o)) = self.term(obj, None, Some(ty)) else {
+            return true;
+        };
+        let Some(object) = self.objects.get_mut(o.idx()) else {
+            return true;
+        };
+        if object.attrs.contains_key(&name) {
+            let msg = format!(
+                "`{name}` of `{}` is set twice; the last value is kept",
+                object.name
+            );
+            self.warning("W0406", msg, span);
+        }
+        if let Some(object) = self.objects.get_mut(o.idx()) {
+            object.attrs.insert(name, (Value::Number(n), span));
+        }
+        true
+    }
+
+    /// A numeric effect on a function read as an attribute: refused, since attributes never
+    /// change (an action changing a numeric fluent has no static reading).
+    pub(super) fn numeric_effect(&mut self, head: &str, items: &[Sexp], span: Span) -> bool {
+        let Some(name) = items.get(1).and_then(Sexp::head) else {
+            return false;
+        };
+        if !self.functions.contains_key(name) {
+            return false;
+        }
+        let d = self.error(
+            "E0405",
+            format!("`{head}` changes the numeric function `{name}`: changing numeric fluents are not supported"),
+            span,
+        );
+        d.primary.message = "changes a numeric function".to_string();
+        d.hint = Some(
+            "asmplan reads numeric functions that no action changes, as attributes of their object; a quantity that changes must be modelled with predicates".to_string(),
+        );
+        true
+    }
+}

@@ -105,6 +105,7 @@ impl Reader {
             return;
         };
         match fact.head() {
+            Some("=") if self.init_function(items, fact.span()) => {}
             Some("=") => {
                 let fluent = items.get(1).and_then(Sexp::head);
                 if self.costs || fluent == Some("total-cost") {

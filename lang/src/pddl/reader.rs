@@ -61,6 +61,11 @@ pub struct Reader {
     /// Action costs are being ignored (`:action-costs` declared, or `total-cost` met).
     pub costs: bool,
     pub pragmas: Vec<Pragma>,
+    /// Numeric functions of one object, read as attributes (`pddl/numeric.rs`): name → attribute,
+    /// the type of its argument, where it was declared.
+    pub functions: BTreeMap<String, (crate::model::AttrId, TypeId, Span)>,
+    /// Numeric comparisons of the precondition being read, for the action's `num_pre`.
+    pub num_pre: Vec<crate::model::NumCond>,
 }
 
 impl Reader {
@@ -92,6 +97,8 @@ impl Reader {
             used: BTreeMap::new(),
             costs: false,
             pragmas: Vec::new(),
+            functions: BTreeMap::new(),
+            num_pre: Vec::new(),
         }
     }
 

@@ -5,7 +5,16 @@ use crate::pddl::reader::{Feature, Reader};
 use crate::pddl::sexp::Sexp;
 
 /// Read as specified.
-const SUPPORTED: &[&str] = &[":strips", ":typing", ":negative-preconditions", ":equality"];
+/// `:numeric-fluents` in part: functions of one object that no action changes, read as
+/// attributes, and comparisons over them in preconditions (`pddl/numeric.rs`); a numeric effect
+/// is an error where it appears.
+const SUPPORTED: &[&str] = &[
+    ":strips",
+    ":typing",
+    ":negative-preconditions",
+    ":equality",
+    ":numeric-fluents",
+];
 
 /// Requirements whose every construct is syntactic: declaring one is a warning, and each use
 /// of one of its constructs is an error where it appears.
@@ -25,10 +34,6 @@ const CONSTRUCTS: &[(&str, &str)] = &[
     (":derived-predicates", "`(:derived …)` axioms"),
     (":domain-axioms", "axioms"),
     (":safety-constraints", "safety constraints"),
-    (
-        ":numeric-fluents",
-        "numeric functions, `increase`, comparisons",
-    ),
     (":fluents", "functions"),
     (":object-fluents", "object-valued functions"),
     (":durative-actions", "`(:durative-action …)`"),
