@@ -127,7 +127,13 @@ fn derived_examples_match_their_originals_and_are_verified_in_the_sandbox() {
             "{name}: the same plan length as {original}"
         );
         let out = asmplan(&["run", &derived, "--json"]);
-        assert_eq!(code(&out), 0, "{name}: run\n{}{}", stdout(&out), stderr(&out));
+        assert_eq!(
+            code(&out),
+            0,
+            "{name}: run\n{}{}",
+            stdout(&out),
+            stderr(&out)
+        );
         let v: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("json report");
         assert_eq!(v["verdict"], "all_verified", "{name}: {v}");
     }
