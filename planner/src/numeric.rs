@@ -6,7 +6,7 @@
 use std::borrow::Cow;
 
 use lang::eval::{AttrTable, RuleEval, holds};
-use lang::model::{Action, GroundAtom, ObjectId, Program};
+use lang::model::{Action, ObjectId, Program};
 
 use crate::fxhash::FxHashSet as HashSet;
 
@@ -16,55 +16,10 @@ pub fn with_derived(program: &Program) -> Cow<'_, Program> {
     if program.domain.rules.is_empty() {
         return Cow::Borrowed(program);
     }
-    let table = AttrTable::new(program);
-    let objects = &program.problem.objects;
-    let mut have: HashSet<(u32, Vec<ObjectId>)> = program
-        .problem
-        .init
-        .iter()
-        .map(|a| (a.pred.0, a.args.clone()))
-        .collect();
-    // A predicate the problem lists facts of is the problem's own: its facts are used as
-    // written (lang warns, W0230, about any the geometry contradicts) and none are derived.
-    // So a cell that restricts which fasteners an arm may use (two_arms) keeps that choice.
-    let listed: HashSet<u32> = program.problem.init.iter().map(|a| a.pred.0).collect();
-    let mut added: Vec<GroundAtom> = Vec::new();
-    for rule in &program.domain.rules {
-        if listed.contains(&rule.pred.0) {
-            continue;
-        }
-        let eval = RuleEval::new(rule, &program.domain, objects, &table);
-        let domains: Vec<Vec<ObjectId>> = rule.params[..rule.head.min(rule.params.len())]
-            .iter()
-            .map(|p| program.objects_of(p.ty))
-            .collect();
-        if domains.iter().any(Vec::is_empty) {
-            continue;
-        }
-        // Every head tuple, odometer order (deterministic).
-        let mut at = vec![0usize; domains.len()];
-        let mut head: Vec<ObjectId> = domains.iter().map(|d| d[0]).collect();
-        'tuples: loop {
-            if eval.holds(&head, &table) && have.insert((rule.pred.0, head.clone())) {
-                added.push(GroundAtom {
-                    pred: rule.pred,
-                    args: head.clone(),
-                    span: rule.span,
-                });
-            }
-            let mut k = domains.len();
-            while k > 0 {
-                k -= 1;
-                at[k] += 1;
-                if at[k] < domains[k].len() {
-                    head[k] = domains[k][at[k]];
-                    continue 'tuples;
-                }
-                at[k] = 0;
-                head[k] = domains[k][0];
-            }
-            break;
-        }
+    // One enumeration for the planner and for PDDL export, so both see the same task.
+    let added = lang::pddl::derived_facts(program);
+    if added.is_empty() {
+        return Cow::Borrowed(program);
     }
     let mut out = program.clone();
     out.problem.init.extend(added);
@@ -270,16 +225,18 @@ impl<'p> Explainer<'p> {
         let mut parts = Vec::new();
         let mut at = Vec::new();
         for (fact, objs, why) in &best.failed {
-            match why {
-                Some(why) => parts.push(format!("`{fact}` is false: {why}")),
-                None => parts.push(format!("`{fact}` is not in init and no action adds it")),
-            }
+            let part = match why {
+                Some(why) => format!("`{fact}` is false: {why}"),
+                None => format!("`{fact}` is not in init and no action adds it"),
+            };
+            // Labelled at the declaration of the fact's last object (the fastener, the place).
             if let Some(&o) = objs.last() {
                 let span = self.program.problem.object(o).span;
                 if !at.iter().any(|(s, _)| *s == span) {
-                    at.push((span, format!("`{fact}` is false")));
+                    at.push((span, part.clone()));
                 }
             }
+            parts.push(part);
         }
         Some(StaticReason {
             text: format!(
