@@ -213,6 +213,10 @@ pub(crate) fn ground_scoped(
     scope: Scope,
 ) -> Result<Task, GroundError> {
     check_model(program)?;
+    // Derived facts join the statics; numeric conditions filter bindings (numeric.rs).
+    let derived = crate::numeric::with_derived(program);
+    let program: &Program = &derived;
+    let numeric = crate::numeric::NumCheck::new(program);
     let dom = &program.domain;
     let prob = &program.problem;
     let n_preds = dom.preds.len();
@@ -429,7 +433,7 @@ pub(crate) fn ground_scoped(
                         stopped = Some(e);
                         return false;
                     }
-                    if seen.contains(&(action_id, args.to_vec())) {
+                    if seen.contains(&(action_id, args.to_vec())) || !numeric.holds(action, args) {
                         return true;
                     }
                     let negs_ok = action.pre.iter().all(|c| match c {

@@ -9,70 +9,12 @@ use planner::{Fact, FactId, Operator, Options, Outcome, Task};
 
 pub const WELDING: &str = include_str!("../../../stdlib/src/prelude/welding.asm");
 
-/// A copy of stdlib's `WELDING_ATTRS` (the planner cannot depend on stdlib): the attribute
-/// shapes the prelude's derive rules read.
-pub const WELDING_ATTRS: &[lang::AttrRule] = &[
-    lang::AttrRule {
-        ty: "robot",
-        name: "base",
-        shape: lang::AttrShape::List(2),
-        doc: "where the arm stands on the floor plan, [x, y] mm",
-    },
-    lang::AttrRule {
-        ty: "robot",
-        name: "reach",
-        shape: lang::AttrShape::Number,
-        doc: "how far the arm reaches from its base, mm",
-    },
-    lang::AttrRule {
-        ty: "container",
-        name: "at",
-        shape: lang::AttrShape::List(2),
-        doc: "centre of the container on the table, [x, y] mm",
-    },
-    lang::AttrRule {
-        ty: "fastener",
-        name: "at",
-        shape: lang::AttrShape::List(2),
-        doc: "centre of the clamp, [x, y] mm",
-    },
-    lang::AttrRule {
-        ty: "fastener",
-        name: "angle",
-        shape: lang::AttrShape::Number,
-        doc: "direction of the tube it holds, degrees from the x axis",
-    },
-    lang::AttrRule {
-        ty: "tube",
-        name: "length",
-        shape: lang::AttrShape::Number,
-        doc: "the tube's length, mm",
-    },
-    lang::AttrRule {
-        ty: "tube",
-        name: "diameter",
-        shape: lang::AttrShape::Number,
-        doc: "the tube's outer diameter, mm",
-    },
-    lang::AttrRule {
-        ty: "robot",
-        name: "payload",
-        shape: lang::AttrShape::Number,
-        doc: "the heaviest load the arm may carry, kg (default 6, a KUKA KR 6 R900's rated payload)",
-    },
-    lang::AttrRule {
-        ty: "tube",
-        name: "wall",
-        shape: lang::AttrShape::Number,
-        doc: "the tube's wall thickness, mm (default 2)",
-    },
-    lang::AttrRule {
-        ty: "tube",
-        name: "density",
-        shape: lang::AttrShape::Number,
-        doc: "the tube material's density, kg/m³ (default 7850, steel)",
-    },
-];
+/// The std::welding attribute table, included from stdlib's one copy (the planner cannot
+/// depend on stdlib); its derive rules read these attributes.
+pub const WELDING_ATTRS: &[lang::AttrRule] = {
+    use lang::{AttrRule, AttrShape};
+    include!("../../../stdlib/src/prelude/welding_attrs.rs.in")
+};
 
 pub fn preludes() -> [lang::Prelude; 1] {
     [lang::Prelude {
