@@ -71,6 +71,56 @@ pub fn ground_with(program: &Program, opts: &Options) -> Result<Task, GroundErro
     ground_within(program, MAX_OPS, &budget)
 }
 
+/// The program without the `derive` rules of predicates no goal can need (borrowed when
+/// every rule is needed). A predicate is needed when a goal names it, or a precondition
+/// (positive or negative) of an action that adds a needed predicate does.
+fn rules_needed(program: &Program) -> std::borrow::Cow<'_, Program> {
+    let dom = &program.domain;
+    if dom.rules.is_empty() {
+        return std::borrow::Cow::Borrowed(program);
+    }
+    let mut needed = vec![false; dom.preds.len()];
+    let mark = |p: PredId, needed: &mut Vec<bool>| -> bool {
+        match needed.get_mut(p.idx()) {
+            Some(n) if !*n => {
+                *n = true;
+                true
+            }
+            Some(_) | None => false,
+        }
+    };
+    for g in &program.problem.goal {
+        mark(g.atom.pred, &mut needed);
+    }
+    loop {
+        let mut grew = false;
+        for a in &dom.actions {
+            let adds_needed = a
+                .eff
+                .iter()
+                .any(|e| e.positive && needed.get(e.atom.pred.idx()).copied().unwrap_or(false));
+            if !adds_needed {
+                continue;
+            }
+            for c in &a.pre {
+                if let Condition::Lit(l) = c {
+                    grew |= mark(l.atom.pred, &mut needed);
+                }
+            }
+        }
+        if !grew {
+            break;
+        }
+    }
+    let is_needed = |p: PredId| needed.get(p.idx()).copied().unwrap_or(true);
+    if dom.rules.iter().all(|r| is_needed(r.pred)) {
+        return std::borrow::Cow::Borrowed(program);
+    }
+    let mut pruned = program.clone();
+    pruned.domain.rules.retain(|r| is_needed(r.pred));
+    std::borrow::Cow::Owned(pruned)
+}
+
 /// Which predicates some action changes.
 pub(crate) fn fluent_preds(program: &Program) -> Vec<bool> {
     let mut fluent = vec![false; program.domain.preds.len()];
@@ -213,6 +263,12 @@ pub(crate) fn ground_scoped(
     scope: Scope,
 ) -> Result<Task, GroundError> {
     check_model(program)?;
+    // Rules for predicates no goal needs, directly or through the preconditions of the
+    // actions that could add a needed fact, would make facts the relevance pruning drops
+    // (std::welding's tee_at and butt_at in a cell of corners: 10⁸ fastener pairs at 10,000
+    // goals): they are not evaluated.
+    let needed = rules_needed(program);
+    let program: &Program = &needed;
     // Derived facts join the statics; numeric conditions filter bindings (numeric.rs).
     let derived = crate::numeric::with_derived(program);
     let program: &Program = &derived;
@@ -829,4 +885,62 @@ fn compile(
         goal_src,
         partial: false,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn welding(problem: &str) -> Program {
+        let attrs: &[lang::AttrRule] = {
+            use lang::{AttrRule, AttrShape};
+            include!("../../stdlib/src/prelude/welding_attrs.rs.in")
+        };
+        let preludes = [lang::Prelude {
+            path: "std::welding",
+            text: include_str!("../../stdlib/src/prelude/welding.asm"),
+            attrs,
+        }];
+        let mut db = lang::SourceDb::new();
+        let file = db.add("t.asm", problem);
+        match lang::compile(&mut db, file, &preludes).program {
+            Some(p) => p,
+            None => panic!("does not compile"),
+        }
+    }
+
+    fn rule_names(p: &Program) -> Vec<String> {
+        p.domain
+            .rules
+            .iter()
+            .map(|r| p.domain.preds[r.pred.idx()].name.clone())
+            .collect()
+    }
+
+    #[test]
+    fn only_the_rules_a_goal_can_need_are_kept() {
+        let corner = welding(
+            "use std::welding;\nproblem p: welding { objects { arm: robot { base: [0, 0], reach: 900 }; \
+             tray: container { at: [0, 300] }; fa: fastener { at: [0, 0], angle: 0 }; \
+             fb: fastener { at: [150, 150], angle: 90 }; a, b: tube { length: 300, diameter: 25 }; } \
+             init { in(a, tray), in(b, tray), empty(fa), empty(fb); } goal { corner90(a, b); } }",
+        );
+        assert_eq!(
+            rule_names(&corner),
+            ["reach", "corner90_at", "tee_at", "butt_at"]
+        );
+        // A corner needs reach and corner90_at; tee_at and butt_at feed only the welds of
+        // other joints, which the relevance pruning drops.
+        assert_eq!(rule_names(&rules_needed(&corner)), ["reach", "corner90_at"]);
+        let tee = welding(
+            "use std::welding;\nproblem p: welding { objects { arm: robot { base: [0, 0], reach: 900 }; \
+             tray: container { at: [0, 300] }; fa, fb: fastener { at: [0, 0], angle: 0 }; \
+             a, b: tube { length: 300, diameter: 25 }; } \
+             init { in(a, tray), in(b, tray), empty(fa), empty(fb); } goal { tee(a, b), butt(a, b); } }",
+        );
+        assert_eq!(
+            rule_names(&rules_needed(&tee)),
+            ["reach", "tee_at", "butt_at"]
+        );
+    }
 }
