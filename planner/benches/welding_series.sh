@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The welding series for docs/benchmarks.md: genframes K (4 corner goals per frame, one robot)
 # planned by `asmplan plan` (default engine auto), as PDDL (welding-domain.pddl: no `uses`, so
-# steps are parallel) and as .asm (one arm used by every action; reach lowered to 5000 mm, the
-# cell's checked range, for K <= 25 where the fixtures stay inside ±20 m). Prints one markdown
-# row per run: K, goals, input, wall s, peak MiB, steps, actions, optimal or not, exit status.
+# steps are parallel) and as .asm (one arm used by every action; reach lowered to 5000 mm for
+# K <= 25, where the fixtures stay inside the sandbox's ±20 m; past that the cell is planned
+# with W0507 warnings: `asmplan run` would refuse it). Prints one markdown row per run: K,
+# goals, input, wall s, peak MiB, steps, actions, optimal or not, exit status.
 #
 #   planner/benches/welding_series.sh [TIMEOUT_S] [K...]     (default 60; 1 3 10 25 100 250 2500)
 set -uo pipefail
@@ -34,5 +35,7 @@ for k in "${KS[@]}"; do
   if [ "$k" -le 25 ]; then
     sed 's/reach: 100000/reach: 5000/' "$OUT/frames-$k.asm" > "$OUT/frames-$k-r.asm"
     row "$k" ".asm" "$OUT/frames-$k-r.asm"
+  else
+    row "$k" ".asm" "$OUT/frames-$k.asm"
   fi
 done

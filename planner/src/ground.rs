@@ -5,7 +5,7 @@
 
 use crate::budget::Budget;
 use crate::fxhash::{FxHashMap as HashMap, FxHashSet as HashSet};
-use crate::join::{AtomTable, EqTest, JoinAtom, JoinSpec, join};
+use crate::join::{ArgKey, AtomTable, EqTest, JoinAtom, JoinSpec, arg_key, join};
 use crate::task::{Fact, FactId, Operator, Task};
 use crate::vocab::{Engine, Limit, Options, Structure};
 use lang::model::{ActionId, Condition, ObjectId, PredId, Program, Term};
@@ -161,31 +161,59 @@ fn ground_check(budget: &Budget, ops: usize, atoms: usize) -> Result<(), GroundE
 
 type AtomId = u32;
 
+/// An instance found by the fixpoint: its atoms in one list (preconditions, negative
+/// preconditions, adds, deletes), so that an operator costs two allocations, not five (a
+/// timed-out grounding of a million operators frees them all before it can answer).
 struct RawOp {
     action: ActionId,
     args: Vec<ObjectId>,
-    pre: Vec<AtomId>,
-    neg_pre: Vec<AtomId>,
-    add: Vec<AtomId>,
-    del: Vec<AtomId>,
+    lits: Vec<AtomId>,
+    n_pre: u32,
+    n_neg: u32,
+    n_add: u32,
+}
+
+impl RawOp {
+    fn part(&self, from: u32, len: u32) -> &[AtomId] {
+        self.lits
+            .get(from as usize..(from + len) as usize)
+            .unwrap_or(&[])
+    }
+    fn pre(&self) -> &[AtomId] {
+        self.part(0, self.n_pre)
+    }
+    fn neg_pre(&self) -> &[AtomId] {
+        self.part(self.n_pre, self.n_neg)
+    }
+    fn add(&self) -> &[AtomId] {
+        self.part(self.n_pre + self.n_neg, self.n_add)
+    }
+    fn del(&self) -> &[AtomId] {
+        let from = (self.n_pre + self.n_neg + self.n_add) as usize;
+        self.lits.get(from..).unwrap_or(&[])
+    }
 }
 
 #[derive(Default)]
 struct Atoms {
-    map: HashMap<(PredId, Vec<ObjectId>), AtomId>,
+    map: HashMap<(PredId, ArgKey), AtomId>,
     list: Vec<(PredId, Vec<ObjectId>)>,
 }
 
 impl Atoms {
     fn intern(&mut self, pred: PredId, args: Vec<ObjectId>) -> AtomId {
-        let key = (pred, args);
+        let key = (pred, arg_key(&args));
         if let Some(&id) = self.map.get(&key) {
             return id;
         }
         let id = self.list.len() as AtomId;
-        self.list.push(key.clone());
+        self.list.push((pred, args));
         self.map.insert(key, id);
         id
+    }
+
+    fn get(&self, pred: PredId, args: &[ObjectId]) -> Option<AtomId> {
+        self.map.get(&(pred, arg_key(args))).copied()
     }
 }
 
@@ -345,7 +373,7 @@ pub(crate) fn ground_scoped(
         })
         .collect();
 
-    let mut seen: HashSet<(ActionId, Vec<ObjectId>)> = HashSet::default();
+    let mut seen: HashSet<(ActionId, ArgKey)> = HashSet::default();
     let mut raw: Vec<RawOp> = Vec::new();
     for run in &runs {
         budget.check().map_err(|limit| GroundError::Limit {
@@ -475,7 +503,10 @@ pub(crate) fn ground_scoped(
                         .iter()
                         .filter(|e| !e.positive)
                         .all(|e| !negated_somewhere[e.atom.pred.idx()]);
-                let mut found: Vec<Vec<ObjectId>> = Vec::new();
+                // The instances found, their arguments one after another.
+                let arity = action.params.len();
+                let mut found: Vec<ObjectId> = Vec::new();
+                let mut n_found = 0usize;
                 let mut over = false;
                 let mut stopped: Option<GroundError> = None;
                 let mut calls = 0u32;
@@ -484,12 +515,12 @@ pub(crate) fn ground_scoped(
                     // The clock and the growing table, now and then: a join can run long.
                     calls = calls.wrapping_add(1);
                     if calls.is_multiple_of(4096)
-                        && let Err(e) = ground_check(budget, raw.len() + found.len(), n_atoms)
+                        && let Err(e) = ground_check(budget, raw.len() + n_found, n_atoms)
                     {
                         stopped = Some(e);
                         return false;
                     }
-                    if seen.contains(&(action_id, args.to_vec())) || !numeric.holds(action, args) {
+                    if seen.contains(&(action_id, arg_key(args))) || !numeric.holds(action, args) {
                         return true;
                     }
                     let negs_ok = action.pre.iter().all(|c| match c {
@@ -500,9 +531,10 @@ pub(crate) fn ground_scoped(
                         Condition::Lit(_) | Condition::Eq { .. } => true,
                     });
                     if negs_ok {
-                        seen.insert((action_id, args.to_vec()));
-                        found.push(args.to_vec());
-                        if raw.len() + found.len() > max_ops {
+                        seen.insert((action_id, arg_key(args)));
+                        found.extend_from_slice(args);
+                        n_found += 1;
+                        if raw.len() + n_found > max_ops {
                             over = true;
                             return false;
                         }
@@ -532,46 +564,53 @@ pub(crate) fn ground_scoped(
                 }
                 if over {
                     return Err(GroundError::TooLarge {
-                        ops: raw.len() + found.len(),
+                        ops: raw.len() + n_found,
                         limit: max_ops,
                     });
                 }
                 drop(base);
-                ground_check(budget, raw.len() + found.len(), atoms.list.len())?;
-                for (k, args) in found.into_iter().enumerate() {
+                ground_check(budget, raw.len() + n_found, atoms.list.len())?;
+                // Preconditions, negative preconditions, adds, deletes of one instance.
+                let mut bufs: [Vec<AtomId>; 4] = Default::default();
+                for k in 0..n_found {
+                    let args = found.get(k * arity..(k + 1) * arity).unwrap_or(&[]);
                     // Interning a million operators' atoms takes seconds: the clock, now and then.
                     if k % 4096 == 4095 {
                         ground_check(budget, raw.len(), atoms.list.len())?;
                     }
-                    let mut op = RawOp {
-                        action: action_id,
-                        args: args.clone(),
-                        pre: Vec::new(),
-                        neg_pre: Vec::new(),
-                        add: Vec::new(),
-                        del: Vec::new(),
-                    };
+                    // Interned in the schema's order (fact ids follow it), laid out by kind.
+                    for b in bufs.iter_mut() {
+                        b.clear();
+                    }
                     for c in &action.pre {
                         if let Condition::Lit(l) = c
                             && fluent[l.atom.pred.idx()]
                         {
-                            let id = atoms.intern(l.atom.pred, ground_args(&l.atom.args, &args));
-                            if l.positive {
-                                op.pre.push(id)
-                            } else {
-                                op.neg_pre.push(id)
-                            }
+                            let id = atoms.intern(l.atom.pred, ground_args(&l.atom.args, args));
+                            bufs[usize::from(!l.positive)].push(id);
                         }
                     }
                     for e in &action.eff {
-                        let g = ground_args(&e.atom.args, &args);
+                        let g = ground_args(&e.atom.args, args);
                         if e.positive {
                             reached[e.atom.pred.idx()].insert(g.clone());
-                            op.add.push(atoms.intern(e.atom.pred, g));
+                            bufs[2].push(atoms.intern(e.atom.pred, g));
                         } else {
-                            op.del.push(atoms.intern(e.atom.pred, g));
+                            bufs[3].push(atoms.intern(e.atom.pred, g));
                         }
                     }
+                    let mut lits = Vec::with_capacity(bufs.iter().map(Vec::len).sum());
+                    for b in &bufs {
+                        lits.extend_from_slice(b);
+                    }
+                    let op = RawOp {
+                        action: action_id,
+                        args: args.to_vec(),
+                        lits,
+                        n_pre: bufs[0].len() as u32,
+                        n_neg: bufs[1].len() as u32,
+                        n_add: bufs[2].len() as u32,
+                    };
                     raw.push(op);
                 }
             }
@@ -657,7 +696,7 @@ fn compile(
         n_atoms as u32 + s
     };
     for op in raw {
-        for &a in &op.neg_pre {
+        for &a in op.neg_pre() {
             need_neg(a, &mut neg_slot);
         }
     }
@@ -674,7 +713,7 @@ fn compile(
     for (gi, g) in prob.goal.iter().enumerate() {
         let p = g.atom.pred;
         if fluent[p.idx()] {
-            let a = atoms.map.get(&(p, g.atom.args.clone())).copied();
+            let a = atoms.get(p, &g.atom.args);
             if let Some(a) = a {
                 let id = if g.positive {
                     a
@@ -709,19 +748,19 @@ fn compile(
     let mut ops: Vec<StripsOp> = Vec::with_capacity(raw.len());
     for (ri, op) in raw.iter().enumerate() {
         tick(ri)?;
-        let mut pre: Vec<u32> = op.pre.clone();
-        pre.extend(op.neg_pre.iter().filter_map(|&a| neg_of(a)));
-        let add_set: &[AtomId] = &op.add;
-        let mut add: Vec<u32> = op.add.clone();
+        let mut pre: Vec<u32> = op.pre().to_vec();
+        pre.extend(op.neg_pre().iter().filter_map(|&a| neg_of(a)));
+        let add_set: &[AtomId] = op.add();
+        let mut add: Vec<u32> = op.add().to_vec();
         let mut del: Vec<u32> = op
-            .del
+            .del()
             .iter()
             .copied()
             .filter(|a| !add_set.contains(a))
             .collect();
         let del_atoms = del.clone();
         add.extend(del_atoms.iter().filter_map(|&a| neg_of(a)));
-        del.extend(op.add.iter().filter_map(|&a| neg_of(a)));
+        del.extend(op.add().iter().filter_map(|&a| neg_of(a)));
         ops.push((ri, ordered_dedup(pre), sorted_dedup(add), sorted_dedup(del)));
     }
     let init_set: HashSet<AtomId> = init_atoms.iter().copied().collect();

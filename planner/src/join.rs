@@ -5,31 +5,51 @@
 use crate::fxhash::{FxHashMap, FxHashSet};
 use lang::model::{ObjectId, Term};
 
+/// An action instance's arguments as a set key: inline up to seven objects (no allocation).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum ArgKey {
+    Inline(u8, [u32; 7]),
+    Heap(Box<[ObjectId]>),
+}
+
+pub fn arg_key(args: &[ObjectId]) -> ArgKey {
+    if args.len() <= 7 {
+        let mut a = [0u32; 7];
+        for (slot, o) in a.iter_mut().zip(args) {
+            *slot = o.0;
+        }
+        ArgKey::Inline(args.len() as u8, a)
+    } else {
+        ArgKey::Heap(args.into())
+    }
+}
+
 /// The ground argument tuples of one predicate, with an index per (position, object).
 #[derive(Debug, Default, Clone)]
 pub struct AtomTable {
     pub tuples: Vec<Vec<ObjectId>>,
-    set: FxHashSet<Vec<ObjectId>>,
+    set: FxHashSet<ArgKey>,
     index: FxHashMap<(u32, ObjectId), Vec<u32>>,
 }
 
 impl AtomTable {
     /// Adds a tuple; false when it was already there.
     pub fn insert(&mut self, args: Vec<ObjectId>) -> bool {
-        if self.set.contains(&args) {
+        let key = arg_key(&args);
+        if self.set.contains(&key) {
             return false;
         }
         let at = self.tuples.len() as u32;
         for (pos, &o) in args.iter().enumerate() {
             self.index.entry((pos as u32, o)).or_default().push(at);
         }
-        self.set.insert(args.clone());
+        self.set.insert(key);
         self.tuples.push(args);
         true
     }
 
     pub fn contains(&self, args: &[ObjectId]) -> bool {
-        self.set.contains(args)
+        self.set.contains(&arg_key(args))
     }
 
     pub fn len(&self) -> usize {
