@@ -2,6 +2,7 @@
 //! two_arms), and their plans as robot calls in plan order: for tests, benchmarks and trying
 //! the sandbox without the front end. They mirror the example files; they do not read them.
 
+use stdlib::welding::{self, Joint};
 use stdlib::{Handle, Kind, Robot, RobotCall, RobotResult, SceneFact, SceneObject, SceneSpec};
 
 /// A scene under construction.
@@ -182,12 +183,12 @@ fn pair(
     let f2 = b.fastener(fixtures[1].0, fixtures[1].1, fixtures[1].2);
     let t1 = b.tube(tubes[0].0, tubes[0].1, 25.0);
     let t2 = b.tube(tubes[1].0, tubes[1].1, 25.0);
-    b.init("in", &[t1, tray]);
-    b.init("in", &[t2, tray]);
-    b.init("empty", &[f1]);
-    b.init("empty", &[f2]);
+    b.init(welding::IN, &[t1, tray]);
+    b.init(welding::IN, &[t2, tray]);
+    b.init(welding::EMPTY, &[f1]);
+    b.init(welding::EMPTY, &[f2]);
     for p in [tray, f1, f2] {
-        b.init("reach", &[r, p]);
+        b.init(welding::REACH, &[r, p]);
     }
     b.init(fixture_fact, &[f1, f2]);
     b.goal(goal, &[t1, t2]);
@@ -206,8 +207,8 @@ pub fn corner() -> Example {
     pair(
         [("f1", [0.0, 0.0], 0.0), ("f2", [162.5, 137.5], 90.0)],
         [("tube1", 300.0), ("tube2", 300.0)],
-        "corner90_at",
-        "corner90",
+        Joint::Corner90.relation(),
+        Joint::Corner90.pred(),
     )
 }
 
@@ -216,8 +217,8 @@ pub fn tee() -> Example {
     pair(
         [("f_stem", [0.0, 162.5], 90.0), ("f_bar", [0.0, 0.0], 0.0)],
         [("stem", 300.0), ("bar", 400.0)],
-        "tee_at",
-        "tee",
+        Joint::Tee.relation(),
+        Joint::Tee.pred(),
     )
 }
 
@@ -226,8 +227,8 @@ pub fn butt() -> Example {
     pair(
         [("f1", [-150.0, 0.0], 0.0), ("f2", [150.0, 0.0], 0.0)],
         [("left", 300.0), ("right", 300.0)],
-        "butt_at",
-        "butt",
+        Joint::Butt.relation(),
+        Joint::Butt.pred(),
     )
 }
 
@@ -249,20 +250,20 @@ fn frame_cell(
     ];
     let t = tubes.map(|n| b.tube(n, 300.0, 25.0));
     for tube in t {
-        b.init("in", &[tube, tray]);
+        b.init(welding::IN, &[tube, tray]);
     }
     for fx in f {
-        b.init("empty", &[fx]);
+        b.init(welding::EMPTY, &[fx]);
     }
-    b.init("reach", &[r, tray]);
+    b.init(welding::REACH, &[r, tray]);
     for fx in f {
-        b.init("reach", &[r, fx]);
+        b.init(welding::REACH, &[r, fx]);
     }
     for i in 0..4 {
-        b.init("corner90_at", &[f[i], f[(i + 1) % 4]]);
+        b.init(Joint::Corner90.relation(), &[f[i], f[(i + 1) % 4]]);
     }
     for i in 0..4 {
-        b.goal("corner90", &[t[i], t[(i + 1) % 4]]);
+        b.goal(Joint::Corner90.pred(), &[t[i], t[(i + 1) % 4]]);
     }
     (f, t)
 }

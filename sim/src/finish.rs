@@ -178,7 +178,7 @@ impl Cell {
     fn place_checks(&self, poses: &[FinalPose]) -> Vec<PlaceCheck> {
         let mut out = Vec::new();
         for g in &self.spec.goals {
-            let ("in", [t, p]) = (g.pred.as_str(), g.args.as_slice()) else {
+            let (stdlib::welding::IN, [t, p]) = (g.pred.as_str(), g.args.as_slice()) else {
                 continue;
             };
             let (tn, pn) = (

@@ -337,7 +337,7 @@ impl Layout {
             let place = spec
                 .init
                 .iter()
-                .find(|f| f.pred == "in" && f.args.len() == 2 && f.args[0] == t)
+                .find(|f| f.pred == stdlib::welding::IN && f.args.len() == 2 && f.args[0] == t)
                 .map(|f| f.args[1]);
             let Some(place) = place else {
                 problems.push(format!(

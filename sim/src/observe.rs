@@ -10,10 +10,16 @@ use crate::layout::Layout;
 use crate::report::JointKind;
 use nalgebra::Vector3;
 use serde::Serialize;
-use stdlib::{Handle, SceneFact};
+use stdlib::{Handle, SceneFact, welding};
 
 /// The predicates an observation decides; every other fact is not observed.
-pub const OBSERVED_PREDS: [&str; 5] = ["in", "empty", "corner90", "tee", "butt"];
+pub const OBSERVED_PREDS: [&str; 5] = [
+    welding::IN,
+    welding::EMPTY,
+    welding::Joint::Corner90.pred(),
+    welding::Joint::Tee.pred(),
+    welding::Joint::Butt.pred(),
+];
 
 /// A fixture farther than this from where the program believes it is displaced, mm.
 const DISPLACED_MM: f64 = 0.5;
@@ -208,7 +214,7 @@ impl Cell {
                     Seen::DisplacedFastener(cl.name.clone())
                 } else {
                     facts.push(SceneFact {
-                        pred: "in".into(),
+                        pred: welding::IN.into(),
                         args: vec![h, cl.handle],
                     });
                     Seen::Fastener(cl.name.clone())
@@ -216,7 +222,7 @@ impl Cell {
             } else if let Some(k) = self.tray_of(i) {
                 let c = &self.layout.containers[k];
                 facts.push(SceneFact {
-                    pred: "in".into(),
+                    pred: welding::IN.into(),
                     args: vec![h, c.handle],
                 });
                 Seen::Container(c.name.clone())
@@ -239,7 +245,7 @@ impl Cell {
             let empty = usable && holds.is_none() && !self.occupied(ci);
             if empty {
                 facts.push(SceneFact {
-                    pred: "empty".into(),
+                    pred: welding::EMPTY.into(),
                     args: vec![cl.geom.handle],
                 });
             }

@@ -122,19 +122,29 @@ pub enum JointKind {
 impl JointKind {
     /// The joint kind a goal predicate names (`corner90`, `tee`, `butt`); `None` for others.
     pub fn from_pred(p: &str) -> Option<JointKind> {
-        match p {
-            "corner90" => Some(JointKind::Corner90),
-            "tee" => Some(JointKind::Tee),
-            "butt" => Some(JointKind::Butt),
-            _ => None,
-        }
+        stdlib::welding::Joint::from_pred(p).map(JointKind::from)
     }
     /// The predicate name of the kind.
     pub fn name(self) -> &'static str {
+        self.joint().pred()
+    }
+
+    /// The vocabulary's joint (stdlib::welding) this kind is.
+    pub fn joint(self) -> stdlib::welding::Joint {
         match self {
-            JointKind::Corner90 => "corner90",
-            JointKind::Tee => "tee",
-            JointKind::Butt => "butt",
+            JointKind::Corner90 => stdlib::welding::Joint::Corner90,
+            JointKind::Tee => stdlib::welding::Joint::Tee,
+            JointKind::Butt => stdlib::welding::Joint::Butt,
+        }
+    }
+}
+
+impl From<stdlib::welding::Joint> for JointKind {
+    fn from(j: stdlib::welding::Joint) -> JointKind {
+        match j {
+            stdlib::welding::Joint::Corner90 => JointKind::Corner90,
+            stdlib::welding::Joint::Tee => JointKind::Tee,
+            stdlib::welding::Joint::Butt => JointKind::Butt,
         }
     }
 }

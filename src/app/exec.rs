@@ -66,7 +66,7 @@ pub fn exec(script: &Source, dry_run: bool, progress: &dyn Progress) -> Result<E
     let joints = scene
         .goals
         .iter()
-        .filter(|g| matches!(g.pred.as_str(), "corner90" | "tee" | "butt"))
+        .filter(|g| stdlib::welding::is_joint(&g.pred))
         .count();
     let (summary, failure) = match result {
         Ok(summary) => match robot.check_goals() {

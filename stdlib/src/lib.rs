@@ -25,6 +25,7 @@ pub mod scene;
 mod session;
 pub mod snippet;
 pub mod source_map;
+pub mod welding;
 
 pub use call::RobotCall;
 pub use check::check_do_blocks;

@@ -6,6 +6,7 @@
 use crate::call::RobotCall;
 use crate::robot::{Robot, RobotError, RobotResult};
 use crate::scene::{Handle, Kind, SceneSpec};
+use crate::welding;
 
 /// One entry of the trace: a robot call or a log message, with the step and track it was in.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,8 +52,8 @@ impl RecordingRobot {
         let mut reach = Vec::new();
         for f in &scene.init {
             match (f.pred.as_str(), f.args.as_slice()) {
-                ("in", [t, p]) if t.idx() < n => location[t.idx()] = Some(*p),
-                ("reach", [r, p]) => reach.push((*r, *p)),
+                (welding::IN, [t, p]) if t.idx() < n => location[t.idx()] = Some(*p),
+                (welding::REACH, [r, p]) => reach.push((*r, *p)),
                 _ => {}
             }
         }
@@ -149,8 +150,8 @@ impl RecordingRobot {
         let mut missing = Vec::new();
         for g in &self.scene.goals {
             let ok = match (g.pred.as_str(), g.args.as_slice()) {
-                ("corner90" | "tee" | "butt", [a, b]) => self.welded(*a, *b),
-                ("in", [t, p]) => self.location(*t) == Some(*p),
+                (pred, [a, b]) if welding::is_joint(pred) => self.welded(*a, *b),
+                (welding::IN, [t, p]) => self.location(*t) == Some(*p),
                 _ => true,
             };
             if !ok {
