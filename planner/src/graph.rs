@@ -49,6 +49,80 @@ pub fn relaxed_reachable(task: &Task) -> BitSet {
     reach
 }
 
+/// The first layer of the relaxed planning graph (deletes ignored) holding every goal: a
+/// lower bound on the parallel steps of any plan (each step adds only facts of the next relaxed
+/// layer). `None` when some goal is never reached.
+pub fn relaxed_goal_layer(task: &Task) -> Option<usize> {
+    let n = task.facts.len();
+    let mut layer = vec![u32::MAX; n];
+    let mut users: Vec<Vec<u32>> = vec![Vec::new(); n];
+    let mut missing: Vec<u32> = Vec::with_capacity(task.ops.len());
+    let mut ready: Vec<u32> = Vec::new();
+    for (oi, op) in task.ops.iter().enumerate() {
+        missing.push(op.pre.len() as u32);
+        if op.pre.is_empty() {
+            ready.push(oi as u32);
+        }
+        for p in &op.pre {
+            if let Some(u) = users.get_mut(p.idx()) {
+                u.push(oi as u32);
+            }
+        }
+    }
+    let mut fresh: Vec<FactId> = Vec::new();
+    for f in &task.init {
+        if let Some(l) = layer.get_mut(f.idx())
+            && *l == u32::MAX
+        {
+            *l = 0;
+            fresh.push(*f);
+        }
+    }
+    let goal_layer = |layer: &[u32]| {
+        task.goal
+            .iter()
+            .map(|g| layer.get(g.idx()).copied().unwrap_or(u32::MAX))
+            .max()
+            .unwrap_or(0)
+    };
+    let mut l = 0u32;
+    loop {
+        let at = goal_layer(&layer);
+        if at != u32::MAX {
+            return Some(at as usize);
+        }
+        // Operators whose last precondition arrived in layer `l` run in step `l + 1`.
+        for f in fresh.drain(..) {
+            for &o in users.get(f.idx()).map_or(&[][..], Vec::as_slice) {
+                if let Some(m) = missing.get_mut(o as usize) {
+                    *m -= 1;
+                    if *m == 0 {
+                        ready.push(o);
+                    }
+                }
+            }
+        }
+        if ready.is_empty() {
+            return None;
+        }
+        l += 1;
+        for o in ready.drain(..) {
+            for a in task
+                .ops
+                .get(o as usize)
+                .map_or(&[][..], |op| op.add.as_slice())
+            {
+                if let Some(x) = layer.get_mut(a.idx())
+                    && *x == u32::MAX
+                {
+                    *x = l;
+                    fresh.push(*a);
+                }
+            }
+        }
+    }
+}
+
 struct Level {
     facts: BitSet,
     /// `nonmutex[p][q]`: p and q may hold together at this level (diagonal set for members).

@@ -56,6 +56,12 @@ pub fn solve(task: &Task, opts: &Options) -> Outcome {
         };
     }
     stats.bounds.raise(1, BoundSource::Trivial);
+    // The relaxed planning graph's goal layer: cheap, and a bound only for a whole task.
+    if !task.partial
+        && let Some(layer) = crate::graph::relaxed_goal_layer(task)
+    {
+        stats.bounds.raise(layer, BoundSource::GraphLevel);
+    }
     stats.phase("check", t0);
     let outcome = match budget.check() {
         Ok(()) => engine_fn(opts.engine)(task, opts, &budget, &mut stats),

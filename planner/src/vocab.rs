@@ -213,7 +213,8 @@ pub enum BoundSource {
     Trivial,
     /// Disjoint action landmarks on one `uses` resource.
     ResourceLandmarks,
-    /// The first planning-graph level where the goals appear pairwise non-mutex.
+    /// The first planning-graph level where the goals appear (in the relaxed graph, or pairwise
+    /// non-mutex in Graphplan's).
     GraphLevel,
     /// A search proved that no plan has fewer steps (Graphplan's levels, or SAT).
     SearchProof,

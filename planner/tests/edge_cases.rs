@@ -336,3 +336,38 @@ fn the_same_problem_gives_the_same_plan_text() {
     let b = support::check_plan(&support::frames(2));
     assert_eq!(a, b);
 }
+
+#[test]
+fn the_relaxed_goal_layer_is_a_lower_bound_that_can_prove_a_parallel_plan() {
+    // Two independent chains of two actions: 2 parallel steps, and no goal before the relaxed
+    // planning graph's second layer, so FF's 2-step plan is proven optimal with no search.
+    let task = TaskBuilder::new(6)
+        .init(&[0, 3])
+        .goal(&[2, 5])
+        .op(&[0], &[1], &[], &[])
+        .op(&[1], &[2], &[], &[])
+        .op(&[3], &[4], &[], &[])
+        .op(&[4], &[5], &[], &[])
+        .build();
+    let out = planner::solve(
+        &task,
+        &Options {
+            engine: planner::Engine::Ff,
+            ..Options::default()
+        },
+    );
+    match out {
+        Outcome::Solved {
+            plan,
+            optimal,
+            stats,
+            ..
+        } => {
+            assert_eq!(plan.steps.len(), 2);
+            assert_eq!(stats.bounds.lower, 2);
+            assert_eq!(stats.bounds.source, planner::BoundSource::GraphLevel);
+            assert!(optimal);
+        }
+        other => panic!("{other:?}"),
+    }
+}
