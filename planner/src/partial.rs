@@ -20,6 +20,11 @@ use lang::model::{ObjectId, Program};
 /// enough, and only a whole task gives bounds and proofs).
 pub const MIN_GROUPS: usize = 64;
 
+/// Search nodes the check that a partial task has a plan may spend: at least this many, and
+/// this many per operator (frames-2500's 80,000 operators need some 25,000).
+const CHECK_NODES: u64 = 200_000;
+const CHECK_NODES_PER_OP: u64 = 20;
+
 /// Spare clusters per goal group, tried in turn before the whole grounding.
 const SPARES: [usize; 3] = [1, 2, 4];
 
@@ -260,8 +265,12 @@ pub(crate) fn ground(
             // Does not decompose, or too large: the whole grounding says what it can.
             Err(_) => return Ok(None),
         };
-        let mut check = Budget::new(opts);
-        check.base_bytes = task.bytes();
+        let mut whole = Budget::new(opts);
+        whole.base_bytes = task.bytes();
+        // A partial task without a plan could have a large state space: the check is bounded
+        // by counted work (the same on every machine), then the next try.
+        let check = whole
+            .with_work(CHECK_NODES.max(CHECK_NODES_PER_OP.saturating_mul(task.ops.len() as u64)));
         // The goal agenda first (FF's own first try), FF in full when it does not answer.
         match crate::agenda::plan_by_groups(&task, &check) {
             Ok(Some(_)) => return Ok(Some(task)),

@@ -192,3 +192,25 @@ fn goal_groups_whose_objects_are_all_linked_are_grounded_whole() {
     let task = planner::ground(&compile(&src)).unwrap();
     assert!(!task.partial);
 }
+
+#[test]
+fn a_partial_task_without_a_plan_falls_back_to_the_whole_grounding() {
+    // 81 frames' objects, the goals of the first 80; frame 0's fasteners have no corners, so
+    // the spare clusters handed out in object order (frame 0's four single fasteners first)
+    // leave some group without a corner in every try; the whole task places those tubes in
+    // frame 80's fixture.
+    let mut src = support::frames(81);
+    for (a, b) in [("b", "r"), ("r", "t"), ("t", "l"), ("l", "b")] {
+        src = src.replacen(&format!(", corner90_at(f0{a}, f0{b})"), "", 1);
+        src = src.replacen(&format!(", corner90(t80{a}, t80{b})"), "", 1);
+    }
+    assert!(!src.contains("corner90_at(f0") && !src.contains("corner90(t80"));
+    let program = compile(&src);
+    let task = planner::ground(&program).unwrap();
+    assert!(!task.partial, "{} operators", task.ops.len());
+    let out = planner::solve(&task, &planner::Options::default());
+    let planner::Outcome::Solved { plan, .. } = &out else {
+        panic!("{out:?}");
+    };
+    assert_eq!(plan.n_actions(), 8 * 80);
+}
