@@ -7,13 +7,13 @@
 //! (objects linked by initial facts not through a hub, such as one frame's four fasteners),
 //! each spare cluster given to one group. The union of the runs is a task whose plans are plans
 //! of the problem (its operators are the problem's, with the same preconditions and effects);
-//! `ground_with` keeps it only when FF finds a plan on it, and `solve` draws no bound or proof
+//! `ground_with` keeps it only when FF's goal agenda finds a plan on it, and `solve` draws no bound or proof
 //! from it (`Task::partial`). Knows no search.
 
 use crate::budget::Budget;
 use crate::ground::{GroundError, MAX_OPS, Scope, ground_scoped};
 use crate::task::Task;
-use crate::vocab::{Engine, Limit, Options, Outcome, Stats};
+use crate::vocab::{Limit, Options};
 use lang::model::{ObjectId, Program};
 
 /// Fewer independent goal groups than this are grounded whole (their grounding is small
@@ -22,8 +22,8 @@ pub const MIN_GROUPS: usize = 64;
 
 /// Search nodes the check that a partial task has a plan may spend: at least this many, and
 /// this many per operator (frames-2500's 80,000 operators need some 25,000).
-const CHECK_NODES: u64 = 200_000;
-const CHECK_NODES_PER_OP: u64 = 20;
+const CHECK_NODES: u64 = 5_000;
+const CHECK_NODES_PER_OP: u64 = 1;
 
 /// Spare clusters per goal group, tried in turn before the whole grounding.
 const SPARES: [usize; 3] = [1, 2, 4];
@@ -271,7 +271,8 @@ pub(crate) fn ground(
         // by counted work (the same on every machine), then the next try.
         let check = whole
             .with_work(CHECK_NODES.max(CHECK_NODES_PER_OP.saturating_mul(task.ops.len() as u64)));
-        // The goal agenda first (FF's own first try), FF in full when it does not answer.
+        // The goal agenda (FF's own first try) must answer: a partial task is only worth
+        // keeping when its groups plan one by one.
         match crate::agenda::plan_by_groups(&task, &check) {
             Ok(Some(_)) => return Ok(Some(task)),
             Err(limit @ (Limit::Time { .. } | Limit::Cancelled)) => {
@@ -280,25 +281,8 @@ pub(crate) fn ground(
                     ops: task.ops.len(),
                 });
             }
+            // A group without a plan among its operators, or out of work: the next try.
             Ok(None) | Err(_) => {}
-        }
-        let ff = Options {
-            engine: Engine::Ff,
-            ..opts.clone()
-        };
-        let mut stats = Stats::default();
-        match crate::ff::run(&task, &ff, &check, &mut stats) {
-            Outcome::Solved { .. } => return Ok(Some(task)),
-            Outcome::LimitReached {
-                limit: limit @ (Limit::Time { .. } | Limit::Cancelled),
-                ..
-            } => {
-                return Err(GroundError::Limit {
-                    limit,
-                    ops: task.ops.len(),
-                });
-            }
-            Outcome::Unsolvable { .. } | Outcome::LimitReached { .. } => {}
         }
     }
     Ok(None)
