@@ -69,7 +69,8 @@ pub struct PlanOpts {
     /// Return a plan with the fewest parallel steps, proven.
     #[arg(long)]
     pub optimal: bool,
-    /// Search engine: Graphplan, FF-style, or Graphplan with a budget then FF.
+    /// Search engine: auto (FF first, then the lower bound and optimal search within a work
+    /// budget), Graphplan, FF, breadth-first, or SAT over the planning graph.
     #[arg(long, default_value = "auto", value_parser = clap::builder::PossibleValuesParser::new(crate::app::options::engine_names()))]
     pub engine: String,
     /// Give up after this many seconds.
