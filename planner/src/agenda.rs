@@ -8,7 +8,7 @@ use crate::budget::Budget;
 use crate::relaxed::Relaxed;
 use crate::search::{best_first, hill_climb};
 use crate::task::{Fact, FactId, OpId, Operator, Task};
-use crate::vocab::Limit;
+use crate::vocab::{Limit, Structure};
 
 /// Groups of goal indices whose goal atoms are linked through shared objects, in goal order.
 pub(crate) fn goal_groups(task: &Task) -> Vec<Vec<FactId>> {
@@ -71,6 +71,7 @@ pub(crate) fn plan_by_groups(
     }
     let mut plan: Vec<OpId> = Vec::new();
     let mut done: Vec<FactId> = Vec::new();
+    let mut is_done = vec![false; n];
     let mut fact_mark = vec![false; n];
     let mut op_mark = vec![false; task.ops.len()];
     let mut evals = 0u64;
@@ -82,25 +83,43 @@ pub(crate) fn plan_by_groups(
             .filter(|g| !state.contains(g.idx()))
             .collect();
         if goals.is_empty() {
+            for g in group {
+                is_done[g.idx()] = true;
+            }
             done.extend(group.iter().copied());
             continue;
         }
-        // Relevant operators, growing the goals by earlier goals they could delete.
+        // Relevant operators, growing the goals by earlier goals they could delete (looked up
+        // from the operators' deletes: the goals done so far can be thousands).
         let rel_ops = loop {
             let ops = relevant(&goals, &achievers, task, &mut fact_mark, &mut op_mark);
-            let threatened: Vec<FactId> = done
+            let mut threatened: Vec<FactId> = ops
                 .iter()
-                .copied()
-                .filter(|g| {
-                    !goals.contains(g) && ops.iter().any(|&o| task.ops[o as usize].del.contains(g))
-                })
+                .flat_map(|&o| task.ops[o as usize].del.iter().copied())
+                .filter(|g| is_done[g.idx()] && !goals.contains(g))
                 .collect();
+            threatened.sort_unstable();
+            threatened.dedup();
             if threatened.is_empty() {
                 break ops;
             }
             goals.extend(threatened);
         };
+        // The sub-task and its tables live beside the whole task's.
+        let sub_ops = rel_ops
+            .len()
+            .saturating_mul(std::mem::size_of::<Operator>() + 96);
+        budget.check_memory(
+            Structure::HeuristicTables,
+            Relaxed::bytes(task).saturating_add(sub_ops.saturating_mul(2)),
+        )?;
         let (sub, back) = subtask(task, &rel_ops, &goals, &state);
+        budget.check_memory(
+            Structure::HeuristicTables,
+            Relaxed::bytes(task)
+                .saturating_add(sub.bytes())
+                .saturating_add(Relaxed::bytes(&sub)),
+        )?;
         let mut h = Relaxed::new(&sub);
         let mut start = BitSet::new(sub.facts.len());
         for f in &sub.init {
@@ -114,8 +133,17 @@ pub(crate) fn plan_by_groups(
         let Some(seq) = found else { return Ok(None) };
         for o in seq {
             let full = OpId(back[o.idx()]);
-            state = crate::task::apply(task, &state, &[full]);
+            let op = task.op(full);
+            for d in &op.del {
+                state.remove(d.idx());
+            }
+            for a in &op.add {
+                state.insert(a.idx());
+            }
             plan.push(full);
+        }
+        for g in group {
+            is_done[g.idx()] = true;
         }
         done.extend(group.iter().copied());
     }
@@ -214,6 +242,7 @@ fn subtask(task: &Task, ops: &[u32], goals: &[FactId], state: &BitSet) -> (Task,
             init,
             goal,
             goal_src: Vec::new(),
+            partial: false,
         },
         ops.to_vec(),
     )

@@ -20,6 +20,7 @@ mod join;
 mod landmarks;
 pub mod numeric;
 pub mod pack;
+mod partial;
 pub mod postprocess;
 pub mod reference;
 mod relaxed;

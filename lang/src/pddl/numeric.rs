@@ -15,7 +15,8 @@ use crate::model::{
 };
 
 /// Every fact the `derive` rules make true that `init` does not already hold, in rule order
-/// and, within a rule, in the order of its head's objects.
+/// and, within a rule, in the order of its head's objects; none of a predicate `init` lists
+/// facts of (those are the problem's own).
 pub fn derived_facts(program: &Program) -> Vec<GroundAtom> {
     if program.domain.rules.is_empty() {
         return Vec::new();
@@ -28,8 +29,15 @@ pub fn derived_facts(program: &Program) -> Vec<GroundAtom> {
         .iter()
         .map(|a| (a.pred.0, a.args.clone()))
         .collect();
+    // A predicate the problem lists facts of is the problem's own: its facts are used as
+    // written (lang warns, W0230, about any the geometry contradicts) and none are derived.
+    // So a cell that restricts which fasteners an arm may use (two_arms) keeps that choice.
+    let listed: HashSet<u32> = program.problem.init.iter().map(|a| a.pred.0).collect();
     let mut added = Vec::new();
     for rule in &program.domain.rules {
+        if listed.contains(&rule.pred.0) {
+            continue;
+        }
         let eval = RuleEval::new(rule, &program.domain, objects, &table);
         let domains: Vec<Vec<ObjectId>> = rule.params[..rule.head.min(rule.params.len())]
             .iter()
