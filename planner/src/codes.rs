@@ -10,7 +10,7 @@ pub const PLANNING: Section = Section {
     codes: &[
         Code::error(
             "E0601",
-            r#"a goal no action can ever make true, even ignoring deletes (relaxed reachability); each such goal is named."#,
+            r#"a goal no action can ever make true, even ignoring deletes (relaxed reachability); each such goal is named. When facts that never change stand in the way (the cell's geometry among them), the first three goals also get a reason: the nearest binding of an action that would add the goal (followed back through up to three unreachable preconditions, e.g. the pick that would clamp a tube), its false static facts, and for a derived fact the rule's numbers ("`reach(arm, f2)` is false: `distance(arm.base, f2.at)` is 902.25 and `arm.reach` is 900"), each labelled at the declaration of the object it is about (`planner::numeric::explain_unreachable`)."#,
         ),
         Code::error(
             "E0602",
