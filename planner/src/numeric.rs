@@ -18,6 +18,9 @@ pub fn with_derived(program: &Program) -> Cow<'_, Program> {
     }
     // One enumeration for the planner and for PDDL export, so both see the same task.
     let added = lang::pddl::derived_facts(program);
+    if added.is_empty() {
+        return Cow::Borrowed(program);
+    }
     let mut out = program.clone();
     out.problem.init.extend(added);
     Cow::Owned(out)

@@ -14,9 +14,9 @@ use crate::model::{
     Atom, Condition, Expr, GroundAtom, Literal, ObjectId, PredId, Predicate, Program, Term,
 };
 
-/// Every fact the `derive` rules make true that `init` does not already hold, in rule order
-/// and, within a rule, in the order of its head's objects; none of a predicate `init` lists
-/// facts of (those are the problem's own).
+/// Every fact the `derive` rules make true that `init` does not already hold, for the derived
+/// predicates `init` lists no fact of, in rule order
+/// and, within a rule, in the order of its head's objects.
 pub fn derived_facts(program: &Program) -> Vec<GroundAtom> {
     if program.domain.rules.is_empty() {
         return Vec::new();
@@ -30,8 +30,8 @@ pub fn derived_facts(program: &Program) -> Vec<GroundAtom> {
         .map(|a| (a.pred.0, a.args.clone()))
         .collect();
     // A predicate the problem lists facts of is the problem's own: its facts are used as
-    // written (lang warns, W0230, about any the geometry contradicts) and none are derived.
-    // So a cell that restricts which fasteners an arm may use (two_arms) keeps that choice.
+    // written (the checker warns, W0230, about any the geometry contradicts) and none are
+    // derived, so a cell that keeps each arm to its own fasteners (two_arms) keeps that choice.
     let listed: HashSet<u32> = program.problem.init.iter().map(|a| a.pred.0).collect();
     let mut added = Vec::new();
     for rule in &program.domain.rules {
