@@ -77,47 +77,14 @@ fn frames_source() -> String {
     frames_port(2500)
 }
 
+/// The planner tests' port of `genframes.py` (one copy, included by path: lang cannot depend on
+/// the planner's test helpers, and the port needs nothing but `format!`).
+#[path = "../../planner/tests/support/genframes.rs"]
+mod genframes;
+
 /// The same problem as `genframes.py K` with one robot.
 fn frames_port(k: usize) -> String {
-    let mut objects = vec![
-        "        arm0: robot { base: [0, -450], reach: 100000 };".to_string(),
-        "        tray0: container { at: [-350, 400] };".to_string(),
-    ];
-    let mut init = vec!["        reach(arm0, tray0);".to_string()];
-    let mut goal = Vec::new();
-    let sides = [
-        ("b", -12.5, -150.0, 0),
-        ("r", 150.0, -12.5, 90),
-        ("t", 12.5, 150.0, 0),
-        ("l", -150.0, 12.5, 90),
-    ];
-    for i in 0..k {
-        let cx = (i * 400) as f64;
-        for (s, dx, dy, angle) in sides {
-            objects.push(format!(
-                "        f{i}{s}: fastener {{ at: [{}, {}], angle: {angle} }};",
-                cx + dx,
-                dy
-            ));
-            objects.push(format!(
-                "        t{i}{s}: tube {{ length: 300, diameter: 25 }};"
-            ));
-            init.push(format!("        in(t{i}{s}, tray0);"));
-            init.push(format!("        empty(f{i}{s});"));
-            init.push(format!("        reach(arm0, f{i}{s});"));
-        }
-        for j in 0..4 {
-            let (a, b) = (sides[j].0, sides[(j + 1) % 4].0);
-            init.push(format!("        corner90_at(f{i}{a}, f{i}{b});"));
-            goal.push(format!("        corner90(t{i}{a}, t{i}{b});"));
-        }
-    }
-    format!(
-        "use std::welding;\n\nproblem frames_{k}: welding {{\n    objects {{\n{}\n    }}\n    init {{\n{}\n    }}\n    goal {{\n{}\n    }}\n}}\n",
-        objects.join("\n"),
-        init.join("\n"),
-        goal.join("\n")
-    )
+    genframes::frames(k)
 }
 
 fn parse_check(c: &mut Criterion) {
