@@ -135,8 +135,9 @@ try {
   // Run and replay to the end.
   await page.click('.tabs button[data-tab="cell"]');
   await page.selectOption('#speed', '16');
+  await page.evaluate(() => { if (window.__replay) window.__replay.stale = true; });
   await page.click('#run');
-  await page.waitForFunction(() => window.__replay && window.__replay.end > 0 && !window.__replay.playing && window.__replay.t >= window.__replay.end - 1e-6, null, { timeout: 600_000 });
+  await page.waitForFunction(() => window.__replay && !window.__replay.stale && window.__replay.end > 0 && !window.__replay.playing && window.__replay.t >= window.__replay.end - 1e-6, null, { timeout: 600_000 });
   const rep = await page.evaluate(() => ({ ...window.__replay }));
   const fps = rep.frames / Math.max(rep.seconds, 1e-6);
   console.log(`figure: replay frame rate ${fps.toFixed(1)} frames/s (frame.asm at 16x, headless Chromium, software WebGL)`);
@@ -196,10 +197,14 @@ try {
   await page.click('.tabs button[data-tab="cell"]');
   await page.selectOption('#fault-kind', '');
   await page.selectOption('#speed', '16');
+  // Mark the frame's finished replay as stale, or the wait below would be met by it at once
+  // (the page replaces `window.__replay` when the new trace loads).
+  await page.evaluate(() => { if (window.__replay) window.__replay.stale = true; });
   await page.click('#run');
-  await page.waitForFunction(() => window.__replay && window.__replay.end > 0 && !window.__replay.playing && !window.__replay.failed && window.__replay.t >= window.__replay.end - 1e-6, null, { timeout: 600_000 });
+  await page.waitForFunction(() => window.__replay && !window.__replay.stale && window.__replay.end > 0 && !window.__replay.playing && !window.__replay.failed && window.__replay.t >= window.__replay.end - 1e-6, null, { timeout: 600_000 });
   const rep2 = await page.evaluate(() => ({ ...window.__replay }));
   console.log(`figure: replay frame rate ${(rep2.frames / Math.max(rep2.seconds, 1e-6)).toFixed(1)} frames/s (two_arms.asm at 16x, headless Chromium, software WebGL)`);
+  check(rep2.welds === 8, `eight welds shown at the end of the two-arm replay (${rep2.welds})`);
   check(await page.getAttribute('#verdict', 'data-verdict') === 'all_verified', 'the two-arm run verified every goal');
   const drawn2 = await canvasDrawn(page, 'cell-canvas-two-arms');
   check(drawn2.share > 0.05 && drawn2.colours > 20, `the two-arm 3D canvas is drawn (${(drawn2.share * 100).toFixed(1)}% non-background, ${drawn2.colours} colours)`);
