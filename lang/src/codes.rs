@@ -38,11 +38,12 @@ impl Code {
 
     /// The code's line in the index: "- `E0101` error: …".
     pub fn markdown(&self) -> String {
-        let severity = match self.severity {
-            Severity::Error => "error",
-            Severity::Warning => "warning",
-        };
-        format!("- `{}` {severity}: {}", self.code, self.summary)
+        format!(
+            "- `{}` {}: {}",
+            self.code,
+            self.severity.word(),
+            self.summary
+        )
     }
 }
 

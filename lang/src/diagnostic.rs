@@ -15,6 +15,16 @@ pub enum Severity {
     Warning,
 }
 
+impl Severity {
+    /// The word printed for it: `error` or `warning`.
+    pub const fn word(self) -> &'static str {
+        match self {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        }
+    }
+}
+
 /// A span with a short message shown under it.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Label {

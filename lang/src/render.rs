@@ -78,7 +78,7 @@ pub fn render_json(db: &SourceDb, diags: &[Diagnostic]) -> Value {
                     "column": column,
                     "end_line": end_line,
                     "end_column": end_column,
-                    "severity": severity_word(d.severity),
+                    "severity": d.severity.word(),
                     "code": d.code,
                     "message": d.message,
                     "hint": d.hint,
@@ -102,13 +102,6 @@ impl Indexes {
         }
         let slot = &mut self.files[idx];
         slot.get_or_insert_with(|| LineIndex::new(db.text(file)))
-    }
-}
-
-fn severity_word(severity: Severity) -> &'static str {
-    match severity {
-        Severity::Error => "error",
-        Severity::Warning => "warning",
     }
 }
 
@@ -239,7 +232,7 @@ fn render_one(cache: &mut DbCache<'_>, diag: &Diagnostic, color: bool) -> Vec<u8
     if builder.finish().write(&mut *cache, &mut out).is_err() {
         return format!(
             "{}[{}]: {}\n",
-            severity_word(diag.severity),
+            diag.severity.word(),
             diag.code,
             diag.message
         )

@@ -38,10 +38,7 @@ pub fn run(args: &ExplainArgs) -> u8 {
                 out::println(&doc.to_string());
             } else {
                 let title = section.title.split(" (").next().unwrap_or(section.title);
-                let severity = match code.severity {
-                    lang::Severity::Error => "error",
-                    lang::Severity::Warning => "warning",
-                };
+                let severity = code.severity.word();
                 out::println(&format!("{} ({severity}; {title})", code.code));
                 out::println(code.summary);
                 if !section.intro.is_empty() {
