@@ -11,7 +11,6 @@ mod problem;
 use std::collections::{BTreeSet, HashMap};
 
 use crate::ast::{self, Ident};
-use crate::compile::Unit;
 use crate::diagnostic::Diagnostic;
 use crate::model;
 use crate::prelude::Prelude;
@@ -19,6 +18,16 @@ use crate::span::FileId;
 use crate::suggest;
 
 use domain::CheckedDomain;
+
+/// One parsed file and what the checker needs to know about how it parsed.
+pub(crate) struct Unit {
+    pub file: FileId,
+    pub ast: ast::File,
+    pub prelude: Option<Prelude>,
+    /// Names inside stretches the parser skipped: "unknown name" errors for them are noise.
+    pub poisoned: BTreeSet<String>,
+    pub syntax_errors: bool,
+}
 
 /// Check all units together (`units[0]` is the user's file, the rest are preludes it uses).
 pub(crate) fn check(units: &[Unit], available: &[Prelude], diags: &mut Vec<Diagnostic>) -> Checked {
@@ -59,7 +68,12 @@ pub(crate) fn check(units: &[Unit], available: &[Prelude], diags: &mut Vec<Diagn
                 continue;
             }
             let warn_here = ctx.warn && unit.file == ctx.main;
-            let checked = domain::check_domain(&mut ctx, d, warn_here);
+            let mut checked = domain::check_domain(&mut ctx, d, warn_here);
+            // Rules after the domain's types, predicates and actions, which they refer to.
+            for rule in &d.derives {
+                derive::check_derive(&mut ctx, &mut checked, rule);
+            }
+            derive::check_static(&mut ctx, &checked);
             domains.push((checked, unit));
         }
     }

@@ -90,16 +90,6 @@ pub fn compile(db: &mut SourceDb, file: FileId, preludes: &[Prelude]) -> Compile
     }
 }
 
-/// One parsed file and what the checker needs to know about how it parsed.
-pub(crate) struct Unit {
-    pub file: FileId,
-    pub ast: ast::File,
-    pub prelude: Option<Prelude>,
-    /// Names inside stretches the parser skipped: "unknown name" errors for them are noise.
-    pub poisoned: BTreeSet<String>,
-    pub syntax_errors: bool,
-}
-
 /// The file of a prelude: reused when an identical one is in `db` already (a REPL compiles
 /// many times against one db), added otherwise.
 fn prelude_file(db: &mut SourceDb, prelude: &Prelude) -> FileId {
@@ -133,7 +123,7 @@ fn parse_unit(
     file: FileId,
     prelude: Option<Prelude>,
     diagnostics: &mut Vec<Diagnostic>,
-) -> Unit {
+) -> check::Unit {
     let text = db.text(file);
     let lexed = lexer::lex(file, text);
     let mut syntax_errors = has_errors(&lexed.diagnostics);
@@ -158,7 +148,8 @@ fn parse_unit(
                 .get(prev.end..span.start)
                 .is_some_and(|gap| gap.contains('\n'))
         {
-            let line_starts = line_starts.get_or_insert_with(|| line_starts_of(text));
+            let line_starts =
+                line_starts.get_or_insert_with(|| crate::source::line_starts_of(text));
             let line = line_starts.partition_point(|&start| start <= prev.end);
             diag = diag.with_hint(format!("is a `;` missing at the end of line {line}?"));
         }
@@ -182,25 +173,13 @@ fn parse_unit(
             }
         }
     }
-    Unit {
+    check::Unit {
         file,
         ast: parsed.file,
         prelude,
         poisoned,
         syntax_errors,
     }
-}
-
-/// Where each line of `text` starts.
-pub(crate) fn line_starts_of(text: &str) -> Vec<usize> {
-    std::iter::once(0)
-        .chain(
-            text.bytes()
-                .enumerate()
-                .filter(|&(_, b)| b == b'\n')
-                .map(|(i, _)| i + 1),
-        )
-        .collect()
 }
 
 /// A chumsky error as E0110 (unexpected token) or E0111 (unexpected end of file).

@@ -88,7 +88,7 @@ impl LineIndex {
         }
         chars_before_block.push(count);
         LineIndex {
-            starts: crate::compile::line_starts_of(text),
+            starts: line_starts_of(text),
             chars_before_block,
             bytes: bytes.to_vec(),
         }
@@ -137,4 +137,16 @@ impl LineIndex {
 /// A UTF-8 continuation byte (not the start of a character).
 fn is_continuation(b: u8) -> bool {
     b & 0xC0 == 0x80
+}
+
+/// Where each line of `text` starts.
+pub(crate) fn line_starts_of(text: &str) -> Vec<usize> {
+    std::iter::once(0)
+        .chain(
+            text.bytes()
+                .enumerate()
+                .filter(|&(_, b)| b == b'\n')
+                .map(|(i, _)| i + 1),
+        )
+        .collect()
 }

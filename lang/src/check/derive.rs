@@ -11,21 +11,10 @@ use crate::diagnostic::Diagnostic;
 use crate::eval::{AttrTable, Names, RuleEval};
 use crate::model::{self, AttrId, Expr, ObjectId, PredId, Term, TypeId};
 use crate::prelude::{AttrRule, AttrShape};
-use crate::span::Span;
 
 use super::Ctx;
-use super::domain::{CheckedDomain, argument_type_mismatch};
+use super::domain::{CheckedDomain, PendingRule, argument_type_mismatch};
 use super::expr::{ExprChecker, Scope, Shapes};
-
-/// A rule whose head checked; its conditions wait for the problem.
-#[derive(Clone, Debug)]
-pub(crate) struct PendingRule {
-    pub pred: PredId,
-    pub params: Vec<model::Param>,
-    pub head: usize,
-    pub conds: Vec<ast::Expr>,
-    pub span: Span,
-}
 
 pub(crate) fn check_derive(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain, d: &ast::DeriveDecl) {
     let mut params: Vec<model::Param> = Vec::new();

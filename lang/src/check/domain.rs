@@ -27,7 +27,17 @@ pub(crate) struct CheckedDomain {
     /// Numeric conditions of `pre` (action index, expression), checked with the problem.
     pub pending_pre: Vec<(usize, ast::Expr)>,
     /// `derive` rules whose heads checked, their conditions checked with the problem.
-    pub pending_rules: Vec<super::derive::PendingRule>,
+    pub pending_rules: Vec<PendingRule>,
+}
+
+/// A rule whose head checked; its conditions wait for the problem (`derive` checks both parts).
+#[derive(Clone, Debug)]
+pub(crate) struct PendingRule {
+    pub pred: PredId,
+    pub params: Vec<model::Param>,
+    pub head: usize,
+    pub conds: Vec<ast::Expr>,
+    pub span: Span,
 }
 
 impl CheckedDomain {
@@ -246,10 +256,6 @@ pub(crate) fn check_domain(ctx: &mut Ctx<'_>, d: &ast::Domain, warn: bool) -> Ch
         let model_action = check_action(ctx, &mut checked, action, warn);
         checked.model.actions.push(model_action);
     }
-    for derive in &d.derives {
-        super::derive::check_derive(ctx, &mut checked, derive);
-    }
-    super::derive::check_static(ctx, &checked);
     checked
 }
 
