@@ -51,7 +51,7 @@ pub enum Command {
     /// Print the manual page (roff) on standard output.
     Man,
     /// The workbench: a local web page to edit, check, plan and watch the cells of DIR.
-    Serve(crate::serve::ServeArgs),
+    Serve(ServeArgs),
 }
 
 #[derive(Args, Debug)]
@@ -93,7 +93,7 @@ impl PlanOpts {
             timeout: self.timeout,
             max_steps: self.max_steps,
             max_memory: self.max_memory,
-            default_memory: Some(crate::commands::plan::default_memory_mb()),
+            default_memory: Some(crate::os::default_memory_mb()),
             cancel: None,
         }
     }
@@ -101,7 +101,7 @@ impl PlanOpts {
     /// `to_app` with Ctrl-C stopping the planner (the commands; the REPL has its own handler).
     pub fn to_app_cancellable(&self) -> crate::app::PlanOptions {
         crate::app::PlanOptions {
-            cancel: Some(crate::commands::plan::cancel_flag()),
+            cancel: Some(crate::os::cancel_flag()),
             ..self.to_app()
         }
     }
@@ -238,4 +238,20 @@ pub struct CompletionsArgs {
     /// The shell to complete for.
     #[arg(value_enum)]
     pub shell: clap_complete::Shell,
+}
+
+/// `asmplan serve`'s arguments.
+#[derive(Args, Debug)]
+pub struct ServeArgs {
+    /// The folder whose `.asm` files the workbench edits (default: the current directory).
+    pub dir: Option<PathBuf>,
+    /// Address to listen on; loopback unless you say otherwise (port 0 picks a free port).
+    #[arg(long, default_value = "127.0.0.1:8765")]
+    pub addr: std::net::SocketAddr,
+    /// Open the workbench in the default browser.
+    #[arg(long)]
+    pub open: bool,
+    /// Stop a plan, lower or run the page asked for after this many seconds.
+    #[arg(long, default_value_t = 300)]
+    pub job_timeout: u64,
 }

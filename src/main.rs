@@ -5,6 +5,7 @@
 mod app;
 mod cli;
 mod commands;
+mod os;
 mod out;
 mod pipeline;
 mod progress;

@@ -28,7 +28,7 @@ pub fn print(text: &str) {
         let _ = writeln!(
             std::io::stderr(),
             "error: cannot write to standard output: {}",
-            crate::pipeline::io_reason(&e)
+            crate::os::io_reason(&e)
         );
     }
 }

@@ -37,11 +37,20 @@ pub fn read(path: &Path) -> Result<Source, Failure> {
         std::io::stdin()
             .lock()
             .read_to_end(&mut bytes)
-            .map_err(|e| Failure::Io(format!("cannot read standard input: {}", io_reason(&e))))?;
+            .map_err(|e| {
+                Failure::Io(format!(
+                    "cannot read standard input: {}",
+                    crate::os::io_reason(&e)
+                ))
+            })?;
         ("<stdin>".to_string(), bytes)
     } else {
         let bytes = std::fs::read(path).map_err(|e| {
-            Failure::Io(format!("cannot read {}: {}", path.display(), io_reason(&e)))
+            Failure::Io(format!(
+                "cannot read {}: {}",
+                path.display(),
+                crate::os::io_reason(&e)
+            ))
         })?;
         (path.display().to_string(), bytes)
     };
@@ -95,22 +104,6 @@ pub fn one_input(files: &[PathBuf]) -> Result<Input, Failure> {
         )));
     }
     inputs.remove(0)
-}
-
-pub fn io_reason(e: &std::io::Error) -> String {
-    use std::io::ErrorKind;
-    let kind = e.kind();
-    if kind == ErrorKind::NotFound {
-        "no such file".to_string()
-    } else if kind == ErrorKind::PermissionDenied {
-        "permission denied".to_string()
-    } else if kind == ErrorKind::IsADirectory {
-        "is a directory".to_string()
-    } else if kind == ErrorKind::StorageFull {
-        "no space left on device".to_string()
-    } else {
-        e.to_string()
-    }
 }
 
 /// Where an output goes, checked before any work is done.
@@ -221,7 +214,7 @@ impl Staged {
             Failure::Io(format!(
                 "cannot write {}: {}",
                 self.dest.display(),
-                io_reason(&e)
+                crate::os::io_reason(&e)
             ))
         })
     }
@@ -252,7 +245,7 @@ pub fn stage(dest: &Path, bytes: &[u8]) -> Result<Staged, Failure> {
         Failure::Io(format!(
             "cannot write {}: {}",
             dest.display(),
-            io_reason(&e)
+            crate::os::io_reason(&e)
         ))
     };
     let mut n = 0u32;
@@ -298,7 +291,13 @@ pub fn write(target: &Target, text: &str) -> Result<(), Failure> {
             .write(true)
             .open(p)
             .and_then(|mut f| f.write_all(text.as_bytes()).and_then(|()| f.flush()))
-            .map_err(|e| Failure::Io(format!("cannot write {}: {}", p.display(), io_reason(&e)))),
+            .map_err(|e| {
+                Failure::Io(format!(
+                    "cannot write {}: {}",
+                    p.display(),
+                    crate::os::io_reason(&e)
+                ))
+            }),
     }
 }
 

@@ -32,7 +32,7 @@ pub fn run(args: &crate::cli::ExportArgs, color: bool) -> u8 {
         let f = app::Failure::Io(format!(
             "cannot create {}: {}",
             args.pddl.display(),
-            pipeline::io_reason(&e)
+            crate::os::io_reason(&e)
         ));
         return fail(&f);
     }

@@ -4,15 +4,12 @@
 //! the spinner is now `crate::progress`. Also the planner options every command shares that
 //! need the process: the memory budget read from the machine, and the Ctrl-C handler.
 
-use crate::app::{self, exit, plan::limit_report};
+use crate::app::{self, plan::limit_report};
 use crate::cli::PlanArgs;
 use crate::{out, pipeline};
 use lang::SourceDb;
 use lang::model::Program;
 use planner::{Outcome, Task};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::Duration;
 
 pub fn run(args: &PlanArgs, color: bool) -> u8 {
     let fail = |f: &app::Failure| super::fail("plan", f, args.json, color, None);
@@ -74,42 +71,6 @@ pub fn run(args: &PlanArgs, color: bool) -> u8 {
         out::print(&text);
     }
     report.exit_code()
-}
-
-/// The memory budget when `--max-memory` is not given: half the machine's memory
-/// (`MemTotal` in /proc/meminfo), else the planner's fallback. Documented in docs/cli.md.
-pub fn default_memory_mb() -> usize {
-    let total_kb = std::fs::read_to_string("/proc/meminfo").ok().and_then(|m| {
-        m.lines()
-            .find(|l| l.starts_with("MemTotal:"))
-            .and_then(|l| l.split_whitespace().nth(1))
-            .and_then(|v| v.parse::<usize>().ok())
-    });
-    match total_kb {
-        Some(kb) if kb >= 2048 => kb / 1024 / 2,
-        _ => planner::DEFAULT_MAX_MEMORY_MB,
-    }
-}
-
-/// The flag raised by Ctrl-C. The handler is installed once, here in the root: the first
-/// Ctrl-C asks the planner to stop (it does within 0.2 s and the command prints what it had,
-/// exiting 4); if the process is still running a second later (it was past planning, e.g.
-/// simulating), it exits 4 itself.
-pub fn cancel_flag() -> Arc<AtomicBool> {
-    static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
-    FLAG.get_or_init(|| {
-        let flag = Arc::new(AtomicBool::new(false));
-        let raised = flag.clone();
-        // Another handler (the REPL's) may own Ctrl-C already; then it does the cancelling.
-        let _ = ctrlc::set_handler(move || {
-            raised.store(true, Ordering::SeqCst);
-            std::thread::sleep(Duration::from_secs(1));
-            eprintln!("error: cancelled");
-            std::process::exit(i32::from(exit::LIMIT));
-        });
-        flag
-    })
-    .clone()
 }
 
 /// The human report for stdout; the diagnostic or limit message goes to stderr here.

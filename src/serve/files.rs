@@ -16,7 +16,7 @@ pub fn root(dir: &Path) -> Result<PathBuf, String> {
         format!(
             "cannot serve {}: {}",
             dir.display(),
-            crate::pipeline::io_reason(&e)
+            crate::os::io_reason(&e)
         )
     })?;
     if !root.is_dir() {
@@ -42,7 +42,7 @@ pub fn confine(root: &Path, rel: &str, must_exist: bool) -> Result<PathBuf, Stri
     if must_exist {
         let real = joined
             .canonicalize()
-            .map_err(|e| format!("{rel}: {}", crate::pipeline::io_reason(&e)))?;
+            .map_err(|e| format!("{rel}: {}", crate::os::io_reason(&e)))?;
         inside(&real)?;
         Ok(real)
     } else {
@@ -51,7 +51,7 @@ pub fn confine(root: &Path, rel: &str, must_exist: bool) -> Result<PathBuf, Stri
             .ok_or_else(|| format!("{rel:?} has no folder"))?;
         let real_parent = parent
             .canonicalize()
-            .map_err(|e| format!("{rel}: its folder: {}", crate::pipeline::io_reason(&e)))?;
+            .map_err(|e| format!("{rel}: its folder: {}", crate::os::io_reason(&e)))?;
         inside(&real_parent)?;
         let name = joined
             .file_name()
@@ -91,7 +91,7 @@ pub fn read(root: &Path, rel: &str) -> Result<String, (u16, String)> {
     let path = confine(root, rel, true).map_err(|e| (403, e))?;
     let meta = path
         .metadata()
-        .map_err(|e| (404, format!("{rel}: {}", crate::pipeline::io_reason(&e))))?;
+        .map_err(|e| (404, format!("{rel}: {}", crate::os::io_reason(&e))))?;
     if !meta.is_file() {
         return Err((404, format!("{rel}: not a file")));
     }
@@ -101,8 +101,8 @@ pub fn read(root: &Path, rel: &str) -> Result<String, (u16, String)> {
             format!("{rel}: over the file size limit of {MAX_FILE} bytes"),
         ));
     }
-    let bytes = std::fs::read(&path)
-        .map_err(|e| (404, format!("{rel}: {}", crate::pipeline::io_reason(&e))))?;
+    let bytes =
+        std::fs::read(&path).map_err(|e| (404, format!("{rel}: {}", crate::os::io_reason(&e))))?;
     // As the CLI reads: invalid UTF-8 becomes U+FFFD, reported by `check` at its place.
     Ok(String::from_utf8_lossy(&bytes).into_owned())
 }

@@ -21,29 +21,13 @@ mod http;
 pub(crate) mod api;
 
 use crate::app::failure::exit;
-use std::net::{SocketAddr, TcpListener};
+use std::net::TcpListener;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// At most this many connections are served at once; more get 503.
 const MAX_CONNECTIONS: usize = 32;
-
-/// `asmplan serve`'s arguments.
-#[derive(clap::Args, Debug)]
-pub struct ServeArgs {
-    /// The folder whose `.asm` files the workbench edits (default: the current directory).
-    pub dir: Option<PathBuf>,
-    /// Address to listen on; loopback unless you say otherwise (port 0 picks a free port).
-    #[arg(long, default_value = "127.0.0.1:8765")]
-    pub addr: SocketAddr,
-    /// Open the workbench in the default browser.
-    #[arg(long)]
-    pub open: bool,
-    /// Stop a plan, lower or run the page asked for after this many seconds.
-    #[arg(long, default_value_t = 300)]
-    pub job_timeout: u64,
-}
 
 /// What every connection thread shares.
 pub(crate) struct Shared {
@@ -54,7 +38,7 @@ pub(crate) struct Shared {
     pub job_timeout: std::time::Duration,
 }
 
-pub fn run(args: &ServeArgs) -> u8 {
+pub fn run(args: &crate::cli::ServeArgs) -> u8 {
     let dir = args.dir.clone().unwrap_or_else(|| PathBuf::from("."));
     let root = match files::root(&dir) {
         Ok(r) => r,
@@ -76,7 +60,7 @@ pub fn run(args: &ServeArgs) -> u8 {
             eprintln!(
                 "error: cannot listen on {}: {}",
                 args.addr,
-                crate::pipeline::io_reason(&e)
+                crate::os::io_reason(&e)
             );
             return exit::USAGE;
         }

@@ -1,6 +1,7 @@
 //! End-to-end tests of the `asmplan` binary, one module per area.
 
 mod check;
+mod circles;
 mod examples;
 mod exit_codes;
 mod hostile;
