@@ -25,12 +25,7 @@ pub fn solve(
     plan_file: Option<&Source>,
     progress: &dyn Progress,
 ) -> Result<Solved, Failure> {
-    let popts = opts.to_planner()?;
-    let loaded = load(input)?;
-    match plan_file {
-        Some(p) => solved_from_plan(loaded, p, progress),
-        None => plan_loaded(loaded, opts, &popts, progress)?.into_solved(),
-    }
+    solve_checked(input, opts, plan_file, progress, false)
 }
 
 /// `solve` for a command that simulates: a cell whose numbers the physics sandbox cannot take
@@ -41,14 +36,26 @@ pub fn solve_for_sim(
     plan_file: Option<&Source>,
     progress: &dyn Progress,
 ) -> Result<Solved, Failure> {
+    solve_checked(input, opts, plan_file, progress, true)
+}
+
+fn solve_checked(
+    input: &Input,
+    opts: &PlanOptions,
+    plan_file: Option<&Source>,
+    progress: &dyn Progress,
+    for_sim: bool,
+) -> Result<Solved, Failure> {
     let popts = opts.to_planner()?;
     let loaded = load(input)?;
-    let errors = stdlib::prelude::check_attr_ranges(&loaded.program);
-    if !errors.is_empty() {
-        return Err(Failure::Input {
-            db: loaded.db,
-            diagnostics: errors,
-        });
+    if for_sim {
+        let errors = stdlib::prelude::check_attr_ranges(&loaded.program);
+        if !errors.is_empty() {
+            return Err(Failure::Input {
+                db: loaded.db,
+                diagnostics: errors,
+            });
+        }
     }
     match plan_file {
         Some(p) => solved_from_plan(loaded, p, progress),

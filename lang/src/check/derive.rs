@@ -13,7 +13,7 @@ use crate::model::{self, AttrId, Expr, ObjectId, PredId, Term, TypeId};
 use crate::prelude::{AttrRule, AttrShape};
 
 use super::Ctx;
-use super::domain::{CheckedDomain, PendingRule, argument_type_mismatch};
+use super::domain::{CheckedDomain, PendingRule, argument_type_mismatch, parameter_twice};
 use super::expr::{ExprChecker, Scope, Shapes};
 
 pub(crate) fn check_derive(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain, d: &ast::DeriveDecl) {
@@ -21,19 +21,8 @@ pub(crate) fn check_derive(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain, d: &a
     for p in d.params.iter().chain(&d.extra) {
         if let Some(first) = params.iter().find(|q| q.name == p.name.name) {
             let first_span = first.span;
-            ctx.error(
-                Diagnostic::error(
-                    "E0210",
-                    format!(
-                        "parameter `{}` of `derive {}` is declared twice",
-                        p.name.name, d.pred.name
-                    ),
-                    p.name.span,
-                )
-                .with_label("declared again here")
-                .with_secondary(first_span, "first declared here")
-                .with_hint("give each parameter its own name"),
-            );
+            let owner = format!("`derive {}`", d.pred.name);
+            ctx.error(parameter_twice(p, &owner, first_span));
             return;
         }
         let ty = checked.resolve_type(ctx, &p.ty);

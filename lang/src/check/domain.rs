@@ -170,6 +170,18 @@ pub(crate) fn plural(n: usize, word: &str) -> String {
 /// "`in` takes (tube, place)".
 /// E0212: an argument whose type does not fit the predicate's parameter (in a schema or a
 /// ground atom); `decl` is where the argument's parameter or object is declared.
+/// E0210: a parameter declared twice in `owner` (an action, or `derive` with its head).
+pub(crate) fn parameter_twice(p: &ast::ParamDecl, owner: &str, first_span: Span) -> Diagnostic {
+    Diagnostic::error(
+        "E0210",
+        format!("parameter `{}` of {owner} is declared twice", p.name.name),
+        p.name.span,
+    )
+    .with_label("declared again here")
+    .with_secondary(first_span, "first declared here")
+    .with_hint("give each parameter its own name")
+}
+
 pub(crate) fn argument_type_mismatch(
     model: &model::Domain,
     pred: PredId,
@@ -418,19 +430,11 @@ fn check_action(
     for p in &a.params {
         if let Some(first) = params.iter().find(|q| q.name == p.name.name) {
             let first_span = first.span;
-            ctx.error(
-                Diagnostic::error(
-                    "E0210",
-                    format!(
-                        "parameter `{}` of `{}` is declared twice",
-                        p.name.name, a.name.name
-                    ),
-                    p.name.span,
-                )
-                .with_label("declared again here")
-                .with_secondary(first_span, "first declared here")
-                .with_hint("give each parameter its own name"),
-            );
+            ctx.error(parameter_twice(
+                p,
+                &format!("`{}`", a.name.name),
+                first_span,
+            ));
             continue;
         }
         let ty = checked.resolve_type(ctx, &p.ty);
