@@ -8,6 +8,7 @@ mod domain;
 mod expr;
 mod problem;
 
+use crate::codes;
 use std::collections::{BTreeSet, HashMap};
 
 use crate::ast::{self, Ident};
@@ -56,8 +57,8 @@ pub(crate) fn check(units: &[Unit], available: &[Prelude], diags: &mut Vec<Diagn
             if let Some((first, _)) = domains.iter().find(|(c, _)| c.model.name == d.name.name) {
                 let first_span = first.model.span;
                 ctx.error(
-                    Diagnostic::error(
-                        "E0223",
+                    Diagnostic::new(
+                        codes::E0223,
                         format!("domain `{}` is defined twice", d.name.name),
                         d.name.span,
                     )
@@ -93,10 +94,14 @@ pub(crate) fn check(units: &[Unit], available: &[Prelude], diags: &mut Vec<Diagn
             && let Some(first) = problems.first()
         {
             ctx.error(
-                Diagnostic::error("E0222", "a file can hold only one problem", p.name.span)
-                    .with_label(format!("second problem `{}`", p.name.name))
-                    .with_secondary(first.name.span, "the first problem is here")
-                    .with_hint("put each problem in a file of its own"),
+                Diagnostic::new(
+                    codes::E0222,
+                    "a file can hold only one problem",
+                    p.name.span,
+                )
+                .with_label(format!("second problem `{}`", p.name.name))
+                .with_secondary(first.name.span, "the first problem is here")
+                .with_hint("put each problem in a file of its own"),
             );
         }
         let Some(index) = ctx.resolve_domain(p, &domains, units, available) else {
@@ -117,7 +122,7 @@ pub(crate) fn check(units: &[Unit], available: &[Prelude], diags: &mut Vec<Diagn
     if problems.is_empty() && !main.syntax_errors {
         let span = crate::span::Span::new(main.file, 0, 0);
         ctx.error(
-            Diagnostic::error("E0221", "this file defines no problem", span)
+            Diagnostic::new(codes::E0221, "this file defines no problem", span)
                 .with_label("no `problem` item in this file")
                 .with_hint("add `problem NAME: DOMAIN { objects { … } init { … } goal { … } }`"),
         );
@@ -190,7 +195,7 @@ impl Ctx<'_> {
     /// with the closest candidate as a hint, or `fallback` when none is close.
     pub(crate) fn unknown<'c>(
         &mut self,
-        code: &'static str,
+        code: codes::Code,
         what: &str,
         name: &Ident,
         candidates: impl IntoIterator<Item = &'c str>,
@@ -202,7 +207,7 @@ impl Ctx<'_> {
     /// Like `unknown`, with `context` after the name (" in action `A`").
     pub(crate) fn unknown_in<'c>(
         &mut self,
-        code: &'static str,
+        code: codes::Code,
         what: &str,
         context: &str,
         name: &Ident,
@@ -213,10 +218,10 @@ impl Ctx<'_> {
             return;
         }
         let message = format!("unknown {what} `{}`{context}", name.name);
-        let mut diag = Diagnostic::error(code, message, name.span)
-            .with_label(format!("no {what} of this name"));
+        let mut diag =
+            Diagnostic::new(code, message, name.span).with_label(format!("no {what} of this name"));
         // The same misspelling is often repeated many times: look for its match once.
-        let key = (code, context.to_string(), name.name.clone());
+        let key = (code.code, context.to_string(), name.name.clone());
         let suggestion = match self.suggestions.get(&key) {
             Some(found) => found.clone(),
             None if self.suggest_budget > 0 => {
@@ -243,8 +248,8 @@ impl Ctx<'_> {
                 Some(first) => {
                     let first_span = first.span;
                     self.warning(
-                        Diagnostic::warning(
-                            "W0204",
+                        Diagnostic::new(
+                            codes::W0204,
                             format!("`{}` is used twice", path.text()),
                             path.span,
                         )
@@ -283,7 +288,7 @@ impl Ctx<'_> {
                     .map(|(c, _)| c.model.name.as_str())
                     .collect();
                 self.unknown(
-                    "E0214",
+                    codes::E0214,
                     "domain",
                     last,
                     names,
@@ -318,7 +323,7 @@ impl Ctx<'_> {
                     false => format!("the domains here are {}", quoted_list(&names)),
                 })
             });
-            self.unknown("E0214", "domain", last, candidates, fallback);
+            self.unknown(codes::E0214, "domain", last, candidates, fallback);
         }
         found
     }

@@ -1,6 +1,7 @@
 //! The front door: lex and parse a file and every prelude its `use` items name, then check
 //! them together into a `model::Program`. Preludes come from the caller; nothing is read here.
 
+use crate::codes;
 use std::collections::BTreeSet;
 
 use crate::ast;
@@ -59,7 +60,7 @@ pub fn compile(db: &mut SourceDb, file: FileId, preludes: &[Prelude]) -> Compile
                 None => {
                     let known = preludes.iter().map(|p| p.path);
                     let mut diag =
-                        Diagnostic::error("E0215", format!("unknown module `{path}`"), span)
+                        Diagnostic::new(codes::E0215, format!("unknown module `{path}`"), span)
                             .with_label("no such module");
                     let hint = match suggest::did_you_mean(suggest::closest(&path, known)) {
                         Some(hint) => hint,
@@ -214,8 +215,8 @@ fn syntax_diagnostic(file: FileId, text: &str, error: &parser::ParseError<'_, '_
     };
     match error.found() {
         Some(found) => {
-            let mut diag = Diagnostic::error(
-                "E0110",
+            let mut diag = Diagnostic::new(
+                codes::E0110,
                 format!("expected {wanted}, found {found}"),
                 Span::new(file, span.start, span.end),
             )
@@ -232,8 +233,8 @@ fn syntax_diagnostic(file: FileId, text: &str, error: &parser::ParseError<'_, '_
         }
         None => {
             let end = text.len();
-            Diagnostic::error(
-                "E0111",
+            Diagnostic::new(
+                codes::E0111,
                 format!("unexpected end of file: expected {wanted}"),
                 Span::new(file, end, end),
             )

@@ -25,6 +25,47 @@ impl Severity {
     }
 }
 
+/// One stable diagnostic code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Code {
+    /// `E0101`, `W0230`, …: a letter for the severity, two digits for the area, two for the case.
+    pub code: &'static str,
+    /// Whether the code stops a program from being built.
+    pub severity: Severity,
+    /// What it means, one sentence, as printed in the index.
+    pub summary: &'static str,
+}
+
+impl Code {
+    /// An error code.
+    pub const fn error(code: &'static str, summary: &'static str) -> Code {
+        Code {
+            code,
+            severity: Severity::Error,
+            summary,
+        }
+    }
+
+    /// A warning code.
+    pub const fn warning(code: &'static str, summary: &'static str) -> Code {
+        Code {
+            code,
+            severity: Severity::Warning,
+            summary,
+        }
+    }
+
+    /// The code's line in the index: "- `E0101` error: …".
+    pub fn markdown(&self) -> String {
+        format!(
+            "- `{}` {}: {}",
+            self.code,
+            self.severity.word(),
+            self.summary
+        )
+    }
+}
+
 /// A span with a short message shown under it.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Label {
@@ -52,25 +93,11 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    /// An error with `code` and `message` at `span`.
-    pub fn error(code: &'static str, message: impl Into<String>, span: Span) -> Diagnostic {
-        Diagnostic::new(Severity::Error, code, message, span)
-    }
-
-    /// A warning with `code` and `message` at `span`.
-    pub fn warning(code: &'static str, message: impl Into<String>, span: Span) -> Diagnostic {
-        Diagnostic::new(Severity::Warning, code, message, span)
-    }
-
-    fn new(
-        severity: Severity,
-        code: &'static str,
-        message: impl Into<String>,
-        span: Span,
-    ) -> Diagnostic {
+    /// A diagnostic of `code` (whose severity it takes) with `message` at `span`.
+    pub fn new(code: Code, message: impl Into<String>, span: Span) -> Diagnostic {
         Diagnostic {
-            severity,
-            code,
+            severity: code.severity,
+            code: code.code,
             message: message.into(),
             primary: Label {
                 span,

@@ -3,6 +3,7 @@
 //! and comments respected). It also checks bracket balance and nesting depth, so the parser
 //! never meets an input nested deeper than `MAX_DEPTH`. It knows nothing of the grammar.
 
+use crate::codes;
 use std::fmt;
 
 use chumsky::span::SimpleSpan;
@@ -180,8 +181,8 @@ pub fn lex(file: FileId, text: &str) -> Lexed<'_> {
     {
         let more = lexer.bracket_errors - MAX_BRACKET_ERRORS;
         lexer.diagnostics.push(
-            Diagnostic::error(
-                "E0106",
+            Diagnostic::new(
+                codes::E0106,
                 format!("{more} more unexpected or mismatched closing brackets"),
                 last,
             )
@@ -365,8 +366,8 @@ impl<'src> Lexer<'src> {
                 b'{' | b'(' | b'[' => {
                     if self.open.len() >= MAX_DEPTH {
                         self.diagnostics.push(
-                            Diagnostic::error(
-                                "E0104",
+                            Diagnostic::new(
+                                codes::E0104,
                                 format!("brackets nested more than {MAX_DEPTH} deep"),
                                 self.span(start, start + 1),
                             )
@@ -433,8 +434,8 @@ impl<'src> Lexer<'src> {
             return;
         }
         for &(byte, at) in self.open.clone().iter().rev() {
-            let mut diag = Diagnostic::error(
-                "E0105",
+            let mut diag = Diagnostic::new(
+                codes::E0105,
                 format!("unclosed `{}`", byte as char),
                 self.span(at, at + 1),
             )
@@ -502,7 +503,7 @@ impl<'src> Lexer<'src> {
         }
         let line = self.line_starts.partition_point(|&start| start <= at);
         self.diagnostics.push(
-            Diagnostic::error("E0105", "unclosed `{`", self.span(inner, inner + 1))
+            Diagnostic::new(codes::E0105, "unclosed `{`", self.span(inner, inner + 1))
                 .with_label("opened here and never closed")
                 .with_secondary(
                     self.span(closer, closer + 1),
@@ -575,8 +576,8 @@ impl<'src> Lexer<'src> {
                     .min(close_score.unwrap_or(usize::MAX));
                 if close_score != Some(best) && drop_score == best {
                     self.bracket_error(
-                        Diagnostic::error(
-                            "E0106",
+                        Diagnostic::new(
+                            codes::E0106,
                             format!(
                                 "unexpected closing `{}`: no `{opener}` is open",
                                 byte as char
@@ -596,8 +597,8 @@ impl<'src> Lexer<'src> {
                     return;
                 }
                 self.bracket_error(
-                    Diagnostic::error(
-                        "E0106",
+                    Diagnostic::new(
+                        codes::E0106,
                         format!(
                             "mismatched closing `{}`: the innermost open bracket is `{}`",
                             byte as char, open as char
@@ -647,8 +648,8 @@ impl<'src> Lexer<'src> {
                     return;
                 }
                 self.bracket_error(
-                    Diagnostic::error(
-                        "E0106",
+                    Diagnostic::new(
+                        codes::E0106,
                         format!("unexpected closing `{}`: nothing is open", byte as char),
                         self.span(at, at + 1),
                     )
@@ -717,8 +718,8 @@ impl<'src> Lexer<'src> {
                     let start = self.pos;
                     if !self.skip_block_comment() {
                         self.diagnostics.push(
-                            Diagnostic::error(
-                                "E0102",
+                            Diagnostic::new(
+                                codes::E0102,
                                 "unterminated block comment",
                                 self.span(start, start + 2),
                             )
@@ -810,8 +811,8 @@ impl<'src> Lexer<'src> {
             Ok(value) if value.is_finite() => self.push(Token::Number(value), start),
             _ => {
                 self.diagnostics.push(
-                    Diagnostic::error(
-                        "E0103",
+                    Diagnostic::new(
+                        codes::E0103,
                         format!("invalid number `{literal}`"),
                         self.span(start, self.pos),
                     )
@@ -850,7 +851,7 @@ impl<'src> Lexer<'src> {
                 ),
             };
             self.diagnostics.push(
-                Diagnostic::error("E0101", message, self.span(start, self.pos))
+                Diagnostic::new(codes::E0101, message, self.span(start, self.pos))
                     .with_label("not part of the language")
                     .with_hint(match c {
                         '=' => {
@@ -920,8 +921,8 @@ impl<'src> Lexer<'src> {
             }
         }
         self.diagnostics.push(
-            Diagnostic::error(
-                "E0107",
+            Diagnostic::new(
+                codes::E0107,
                 "unterminated `do` block",
                 self.span(open, open + 1),
             )

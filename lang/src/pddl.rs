@@ -19,6 +19,7 @@ mod write;
 pub use numeric::{as_strips, derived_facts};
 pub use write::{Names, write};
 
+use crate::codes;
 use crate::diagnostic::{Diagnostic, has_errors};
 use crate::model::{Problem, Program};
 use crate::source::SourceDb;
@@ -104,8 +105,8 @@ fn find_define<'a>(
                 // Stray forms are reported once, also when one file holds both definitions.
                 if report_stray {
                     diags.push(
-                        Diagnostic::error(
-                            "E0404",
+                        Diagnostic::new(
+                            codes::E0404,
                             format!("expected `(define …)`, found {}", f.describe()),
                             f.span(),
                         )
@@ -125,8 +126,8 @@ fn find_define<'a>(
         ) else {
             let span = header.map_or(f.span(), Sexp::span);
             diags.push(
-                Diagnostic::error(
-                    "E0404",
+                Diagnostic::new(
+                    codes::E0404,
                     "expected `(domain NAME)` or `(problem NAME)` after `define`",
                     span,
                 )
@@ -137,8 +138,8 @@ fn find_define<'a>(
         if head_kind == kind {
             if found.is_some() {
                 diags.push(
-                    Diagnostic::warning(
-                        "W0406",
+                    Diagnostic::new(
+                        codes::W0406,
                         format!("a second {kind} in this file is ignored"),
                         f.span(),
                     )
@@ -151,8 +152,8 @@ fn find_define<'a>(
             other_kind = Some(head_kind.to_string());
         } else {
             diags.push(
-                Diagnostic::error(
-                    "E0404",
+                Diagnostic::new(
+                    codes::E0404,
                     format!("expected `domain` or `problem`, found `{head_kind}`"),
                     f.span(),
                 )
@@ -162,8 +163,8 @@ fn find_define<'a>(
     }
     if found.is_none() {
         let name = db.name(file);
-        let mut d = Diagnostic::error(
-            "E0414",
+        let mut d = Diagnostic::new(
+            codes::E0414,
             format!("{name} holds no `(define ({kind} …) …)`"),
             Span::new(file, 0, 0),
         )

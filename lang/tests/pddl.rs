@@ -566,17 +566,17 @@ fn every_registered_pddl_code_is_emitted_and_only_those() {
     }
     for code in lang::codes::PDDL.codes {
         assert!(
-            sources.contains(&format!("\"{}\"", code.code)),
+            sources.contains(&format!("codes::{}", code.code)),
             "{} is never emitted",
             code.code
         );
         assert!(code.code.starts_with("E04") || code.code.starts_with("W04"));
     }
     for (at, _) in sources
-        .match_indices("\"E04")
-        .chain(sources.match_indices("\"W04"))
+        .match_indices("codes::E04")
+        .chain(sources.match_indices("codes::W04"))
     {
-        let code = &sources[at + 1..at + 6];
+        let code = &sources[at + 7..at + 12];
         assert!(
             lang::codes::PDDL.codes.iter().any(|c| c.code == code),
             "{code} is emitted but not registered in lang::codes::PDDL"

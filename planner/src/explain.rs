@@ -2,6 +2,7 @@
 //! for "no plan" naming goal atoms (also as a `Diagnostic` on the goals' spans), statistics.
 //! Knows nothing of terminals or JSON; the root prints what this returns.
 
+use crate::codes;
 use crate::task::{FactId, Plan, Task};
 use crate::vocab::{Limit, Stats, Structure, Why};
 use lang::Diagnostic;
@@ -112,10 +113,10 @@ fn goals_of(why: &Why) -> Vec<FactId> {
 /// "No plan" as a diagnostic on the goals' spans (codes E0601–E0604, docs/diagnostics.md).
 pub fn outcome_diagnostic(program: &Program, task: &Task, why: &Why) -> Diagnostic {
     let code = match why {
-        Why::Unreachable { .. } => "E0601",
-        Why::Mutex { .. } => "E0602",
-        Why::Memo { .. } => "E0603",
-        Why::Exhausted { .. } => "E0604",
+        Why::Unreachable { .. } => codes::E0601,
+        Why::Mutex { .. } => codes::E0602,
+        Why::Memo { .. } => codes::E0603,
+        Why::Exhausted { .. } => codes::E0604,
     };
     let goals = goals_of(why);
     let span_of = |g: FactId| {
@@ -134,7 +135,7 @@ pub fn outcome_diagnostic(program: &Program, task: &Task, why: &Why) -> Diagnost
         Why::Unreachable { .. } => "no action adds this",
         Why::Mutex { .. } | Why::Memo { .. } | Why::Exhausted { .. } => "this goal",
     };
-    let mut d = Diagnostic::error(
+    let mut d = Diagnostic::new(
         code,
         format!("no plan: {}", render_why(program, task, why)),
         primary,

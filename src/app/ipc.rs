@@ -3,6 +3,7 @@
 //! Names are matched without case against the model's names and the PDDL export's names, so
 //! a plan made from `asmplan export` output reads back. Knows nothing of what the plan does.
 
+use crate::app::codes;
 use lang::model::{ActionId, ObjectId, Program};
 use lang::{Diagnostic, FileId, Span};
 use std::collections::HashMap;
@@ -57,8 +58,8 @@ pub fn read(
         let at = |from: usize, to: usize| Span::new(file, line_start + from, line_start + to);
         let Some(open) = content.find('(') else {
             errors.push(
-                Diagnostic::error(
-                    "E0901",
+                Diagnostic::new(
+                    codes::E0901,
                     "expected `(action arg …)`",
                     at(lead, lead + trimmed.len()),
                 )
@@ -69,8 +70,8 @@ pub fn read(
         };
         let Some(close) = content[open..].find(')').map(|c| c + open) else {
             errors.push(
-                Diagnostic::error(
-                    "E0901",
+                Diagnostic::new(
+                    codes::E0901,
                     "unclosed `(` in a plan step",
                     at(open, lead + trimmed.len()),
                 )
@@ -85,8 +86,8 @@ pub fn read(
             });
         if !prefix_ok {
             errors.push(
-                Diagnostic::error(
-                    "E0901",
+                Diagnostic::new(
+                    codes::E0901,
                     "unexpected text before a plan step",
                     at(lead, open),
                 )
@@ -109,15 +110,15 @@ pub fn read(
         let span = at(open, close + 1);
         let Some((name, args)) = words.split_first() else {
             errors.push(
-                Diagnostic::error("E0901", "an empty plan step `()`", span)
+                Diagnostic::new(codes::E0901, "an empty plan step `()`", span)
                     .with_label("no action named"),
             );
             continue;
         };
         let Some(&action) = actions.get(&name.text.to_lowercase()) else {
             let all = program.domain.actions.iter().map(|a| a.name.as_str());
-            let mut d = Diagnostic::error(
-                "E0902",
+            let mut d = Diagnostic::new(
+                codes::E0902,
                 format!("unknown action `{}`", name.text),
                 name.span,
             )
@@ -135,9 +136,12 @@ pub fn read(
                 Some(&o) => ids.push(o),
                 None => {
                     let all = program.problem.objects.iter().map(|o| o.name.as_str());
-                    let mut d =
-                        Diagnostic::error("E0902", format!("unknown object `{}`", a.text), a.span)
-                            .with_label("no such object in the problem");
+                    let mut d = Diagnostic::new(
+                        codes::E0902,
+                        format!("unknown object `{}`", a.text),
+                        a.span,
+                    )
+                    .with_label("no such object in the problem");
                     if let Some(h) =
                         lang::suggest::did_you_mean(lang::suggest::closest(a.text, all))
                     {
@@ -151,8 +155,8 @@ pub fn read(
         let want = program.domain.action(action).params.len();
         if !bad && ids.len() != want {
             errors.push(
-                Diagnostic::error(
-                    "E0902",
+                Diagnostic::new(
+                    codes::E0902,
                     format!(
                         "`{}` takes {want} argument{}, {} given",
                         program.domain.action(action).name,

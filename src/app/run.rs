@@ -12,6 +12,7 @@ use super::json;
 use super::lower::{Lowered, lower_solved, solve_for_sim};
 use super::options::PlanOptions;
 use super::progress::{Phase, Progress};
+use crate::app::codes;
 use serde_json::{Value, json};
 
 /// A simulated plan.
@@ -389,8 +390,8 @@ pub fn failure_diagnostic(
     let action = program.domain.action(op.action);
     let call = program.fmt_action(op.action, &op.args);
     Some(
-        lang::Diagnostic::error(
-            "E0801",
+        lang::Diagnostic::new(
+            codes::E0801,
             format!("execution failed in plan step {}: {call}", step + 1),
             action.name_span,
         )

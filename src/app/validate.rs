@@ -10,6 +10,7 @@ use super::json;
 use super::plan::{Solved, ground};
 use super::progress::{Phase, Progress};
 use super::state;
+use crate::app::codes;
 use lang::Diagnostic;
 use serde_json::{Value, json};
 
@@ -78,8 +79,8 @@ pub fn check_plan(mut loaded: Loaded, plan: &Source) -> Result<Valid, Failure> {
         let why = state::blockers(program, action, &a.args, &world);
         if let Some(first) = why.first() {
             let call = program.fmt_action(a.action, &a.args);
-            let mut d = Diagnostic::error(
-                "E0903",
+            let mut d = Diagnostic::new(
+                codes::E0903,
                 format!("plan step {}: {call} is not applicable", i + 1),
                 a.span,
             )
@@ -116,8 +117,8 @@ pub fn check_plan(mut loaded: Loaded, plan: &Source) -> Result<Valid, Failure> {
         .iter()
         .find(|g| !state::holds(g, &world))
     {
-        let d = Diagnostic::error(
-            "E0904",
+        let d = Diagnostic::new(
+            codes::E0904,
             format!("the plan ends with {} goal literal(s) unmet", unmet.len()),
             first.atom.span,
         )

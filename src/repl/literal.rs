@@ -2,6 +2,7 @@
 //! `!empty(f1)`, `PickAndPlace(arm, tray, f1, tube1)`), resolved against the loaded model.
 //! Errors are ordinary `lang::Diagnostic`s pointing into the typed line.
 
+use crate::app::codes;
 use lang::model::{GroundAtom, GroundLiteral, ObjectId, PredId, Program};
 use lang::{Diagnostic, FileId, Span};
 
@@ -120,8 +121,8 @@ impl Cursor<'_> {
         let found = self.rest().chars().next();
         let end = self.pos + found.map_or(0, char::len_utf8);
         let found = found.map_or("the end of the line".to_string(), |c| format!("`{c}`"));
-        let d = Diagnostic::error(
-            "E0701",
+        let d = Diagnostic::new(
+            codes::E0701,
             format!("expected {what}, found {found}"),
             Span::new(self.file, self.pos, end),
         );
@@ -137,7 +138,7 @@ impl Cursor<'_> {
 pub fn object(program: &Program, name: &str, span: Span) -> Result<ObjectId, Box<Diagnostic>> {
     program.problem.object_named(name).ok_or_else(|| {
         let names = program.problem.objects.iter().map(|o| o.name.as_str());
-        let mut d = Diagnostic::error("E0703", format!("unknown object `{name}`"), span)
+        let mut d = Diagnostic::new(codes::E0703, format!("unknown object `{name}`"), span)
             .with_label("not an object of this problem");
         if let Some(h) = lang::suggest::did_you_mean(lang::suggest::closest(name, names)) {
             d = d.with_hint(h);
@@ -151,8 +152,8 @@ pub fn literal(program: &Program, call: &Call) -> Result<GroundLiteral, Box<Diag
     let domain = &program.domain;
     let pred: PredId = domain.pred_named(&call.name).ok_or_else(|| {
         let names = domain.preds.iter().map(|p| p.name.as_str());
-        let mut d = Diagnostic::error(
-            "E0702",
+        let mut d = Diagnostic::new(
+            codes::E0702,
             format!("unknown predicate `{}`", call.name),
             call.name_span,
         )
@@ -165,8 +166,8 @@ pub fn literal(program: &Program, call: &Call) -> Result<GroundLiteral, Box<Diag
     let decl = domain.pred(pred);
     if decl.params.len() != call.args.len() {
         return Err(Box::new(
-            Diagnostic::error(
-                "E0704",
+            Diagnostic::new(
+                codes::E0704,
                 format!(
                     "`{}` takes {} argument{}, {} given",
                     decl.name,
@@ -186,8 +187,8 @@ pub fn literal(program: &Program, call: &Call) -> Result<GroundLiteral, Box<Diag
         let oty = program.problem.object(o).ty;
         if !domain.is_subtype(oty, ty) {
             return Err(Box::new(
-                Diagnostic::error(
-                    "E0705",
+                Diagnostic::new(
+                    codes::E0705,
                     format!(
                         "`{name}` is a {}, but `{}` expects a {} here",
                         domain.ty(oty).name,

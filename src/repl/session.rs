@@ -4,6 +4,7 @@
 
 use super::literal::{self, Call};
 pub use super::planned::Planned;
+use crate::app::codes;
 use crate::app::state::{self, State};
 use lang::model::{GroundLiteral, ObjectId, Program};
 use lang::{Diagnostic, SourceDb};
@@ -434,8 +435,8 @@ impl Session {
         for call in calls {
             let Some(aid) = program.domain.action_named(&call.name) else {
                 let names = program.domain.actions.iter().map(|a| a.name.as_str());
-                let mut d = Diagnostic::error(
-                    "E0706",
+                let mut d = Diagnostic::new(
+                    codes::E0706,
                     format!("unknown action `{}`", call.name),
                     call.name_span,
                 )

@@ -3,29 +3,13 @@
 //! Problems become diagnostics at their place in the `.asm` file. Nothing is run.
 
 use crate::catalogue::{self, CATALOGUE, FnSpec, ParamType};
+use crate::codes;
 use crate::engine::{self, Limits};
 use crate::names;
 use lang::Diagnostic;
 use lang::model::{Action, DoBlock, Program};
 use lang::span::Span;
 use rhai::{ASTNode, Expr, ParseErrorType, Position};
-
-/// Diagnostic codes of this module (documented in docs/diagnostics.md).
-pub const E_SYNTAX: &str = "E0501";
-/// A call of a function that is not in the robot API.
-pub const E_UNKNOWN_FN: &str = "E0502";
-/// A robot API function called with the wrong number of arguments.
-pub const E_ARITY: &str = "E0503";
-/// A variable that is not a parameter of the action (or a `let` before it).
-pub const E_UNKNOWN_VAR: &str = "E0504";
-/// Something the sandbox forbids: `import`, `eval`, or a program-structure function.
-pub const E_SANDBOX: &str = "E0505";
-/// A literal argument of the wrong type.
-pub const E_ARG_TYPE: &str = "E0506";
-/// Warning: `object("name")` with a name the problem does not declare.
-pub const W_NO_OBJECT: &str = "W0501";
-/// Warning: `attr`/`attr_list` with an attribute no object declares.
-pub const W_NO_ATTR: &str = "W0502";
 
 /// Compile and check every `do` block of the program's domain.
 pub fn check_do_blocks(program: &Program) -> Vec<Diagnostic> {
@@ -95,8 +79,8 @@ fn check_call(
 ) -> Option<Diagnostic> {
     let span = span_at(body, pos, name.len());
     let Some(spec) = catalogue::lookup(name) else {
-        let mut d = Diagnostic::error(
-            E_UNKNOWN_FN,
+        let mut d = Diagnostic::new(
+            codes::E0502,
             format!("unknown robot function `{name}`"),
             span,
         )
@@ -115,8 +99,8 @@ fn check_call(
     };
     if !spec.in_do_blocks() {
         return Some(
-            Diagnostic::error(
-                E_SANDBOX,
+            Diagnostic::new(
+                codes::E0505,
                 format!("`{name}` belongs to the lowered program; a `do` block may not call it"),
                 span,
             )
@@ -127,8 +111,8 @@ fn check_call(
     let given = args.len() + receiver;
     if given != spec.arity() {
         return Some(
-            Diagnostic::error(
-                E_ARITY,
+            Diagnostic::new(
+                codes::E0503,
                 format!(
                     "`{name}` takes {} argument{}, this call gives {given}",
                     spec.arity(),
@@ -147,8 +131,8 @@ fn check_call(
         {
             let aspan = span_at(body, apos, 1);
             return Some(
-                Diagnostic::error(
-                    E_ARG_TYPE,
+                Diagnostic::new(
+                    codes::E0506,
                     format!(
                         "argument `{}` of `{name}` must be {}, not {what}",
                         param.name,
@@ -199,8 +183,8 @@ fn check_literal_names(program: &Program, body: &DoBlock, ast: &rhai::AST) -> Ve
             _ => return true,
         };
         let (index, known, code, what) = match call.name.as_str() {
-            "object" => (0usize, &objects, W_NO_OBJECT, "object"),
-            "attr" | "attr_list" => (1, &attrs, W_NO_ATTR, "attribute"),
+            "object" => (0usize, &objects, codes::W0501, "object"),
+            "attr" | "attr_list" => (1, &attrs, codes::W0502, "attribute"),
             _ => return true,
         };
         let Some(Expr::StringConstant(name, pos)) =
@@ -212,7 +196,7 @@ fn check_literal_names(program: &Program, body: &DoBlock, ast: &rhai::AST) -> Ve
             return true;
         }
         let span = span_at(body, *pos, name.len() + 2);
-        let mut d = Diagnostic::warning(
+        let mut d = Diagnostic::new(
             code,
             format!("the problem has no {what} named `{name}`"),
             span,
@@ -276,8 +260,8 @@ fn parse_diagnostic(action: &Action, body: &DoBlock, e: &rhai::ParseError) -> Di
     let params: Vec<&str> = action.params.iter().map(|p| p.name.as_str()).collect();
     match &*e.0 {
         ParseErrorType::VariableUndefined(v) => {
-            let mut d = Diagnostic::error(
-                E_UNKNOWN_VAR,
+            let mut d = Diagnostic::new(
+                codes::E0504,
                 format!("unknown variable `{v}` in a `do` block"),
                 span_at(body, e.1, v.len()),
             )
@@ -298,16 +282,16 @@ fn parse_diagnostic(action: &Action, body: &DoBlock, e: &rhai::ParseError) -> Di
             };
             d
         }
-        ParseErrorType::Reserved(w) if w == "import" || w == "export" => Diagnostic::error(
-            E_SANDBOX,
+        ParseErrorType::Reserved(w) if w == "import" || w == "export" => Diagnostic::new(
+            codes::E0505,
             format!("`{w}` is not available in a `do` block"),
             span_at(body, e.1, w.len()),
         )
         .with_label("the sandbox has no modules or files")
         .with_hint("robot programs can call only the robot API (docs/robot-api.md)"),
         ParseErrorType::BadInput(rhai::LexError::ImproperSymbol(s, _)) if s == "eval" => {
-            Diagnostic::error(
-                E_SANDBOX,
+            Diagnostic::new(
+                codes::E0505,
                 "`eval` is disabled in robot programs",
                 span_at(body, e.1, 4),
             )
@@ -315,8 +299,8 @@ fn parse_diagnostic(action: &Action, body: &DoBlock, e: &rhai::ParseError) -> Di
         }
         ParseErrorType::FnMissingBody(_) | ParseErrorType::UnexpectedEOF => {
             // The wrapper's closing brace was taken: the block itself is unbalanced.
-            Diagnostic::error(
-                E_SYNTAX,
+            Diagnostic::new(
+                codes::E0501,
                 format!("Rhai syntax error in a `do` block: {}", e.0),
                 end_span(body),
             )
@@ -331,8 +315,8 @@ fn parse_diagnostic(action: &Action, body: &DoBlock, e: &rhai::ParseError) -> Di
                 e.1.line()
                     .is_some_and(|l| l > body.text.lines().count() + 1);
             let span = if past_end { end_span(body) } else { span };
-            Diagnostic::error(
-                E_SYNTAX,
+            Diagnostic::new(
+                codes::E0501,
                 format!("Rhai syntax error in a `do` block: {other}"),
                 span,
             )

@@ -2,6 +2,7 @@
 //! The root hands them to `lang` as more input text; `lang` never depends on this crate.
 //! Also the documented range of every welding attribute, checked where the value is written.
 
+use crate::codes;
 use crate::model_scene::kind_of;
 use crate::scene::Kind;
 use lang::model::{Program, Value};
@@ -13,11 +14,6 @@ pub const WELDING: &str = include_str!("prelude/welding.asm");
 /// The geometry table of `std::welding` (millimetres and degrees), from
 /// `prelude/welding_attrs.rs.in`, which the tests of lang and planner include too.
 pub const WELDING_ATTRS: &[AttrRule] = include!("prelude/welding_attrs.rs.in");
-
-/// E0507: a welding attribute outside its documented range, for a command that simulates.
-pub const E_RANGE: &str = "E0507";
-/// W0507: the same at check and plan time, where the numbers only matter to the sandbox.
-pub const W_RANGE: &str = "W0507";
 
 /// The range every number of a welding attribute must lie in: (kind, attribute, min, max, unit).
 /// Wide enough for any real cell, narrow enough that no value can upset the physics engine.
@@ -84,8 +80,8 @@ pub fn check_attr_ranges(program: &Program) -> Vec<Diagnostic> {
         .into_iter()
         .map(|r| {
             let (lo, hi, unit) = r.range;
-            Diagnostic::error(
-                E_RANGE,
+            Diagnostic::new(
+                codes::E0507,
                 format!(
                     "`{}.{}` is {}, outside {lo}..{hi} {unit}",
                     r.object, r.name, r.bad
@@ -121,8 +117,8 @@ pub fn attr_range_warnings(program: &Program) -> Vec<Diagnostic> {
             n => format!(" (and {n} more `{}` values)", r.name),
         };
         out.push(
-            Diagnostic::warning(
-                W_RANGE,
+            Diagnostic::new(
+                codes::W0507,
                 format!(
                     "`{}.{}` is {}, outside {lo}..{hi} {unit}, the range the physics sandbox takes{rest}",
                     r.object, r.name, r.bad

@@ -100,12 +100,42 @@ fn every_module_has_a_header_and_no_trailing_whitespace() {
     }
 }
 
-/// Every `"E0123"`/`"W0123"` code literal in `files`, with the first file naming it.
-fn code_literals(files: &[PathBuf]) -> Vec<(String, PathBuf)> {
+/// Every code emitted in `files` (a `codes::E0123` path outside test code), with the first
+/// file naming it. Emitting sites name the registries' constants, so an unregistered code does
+/// not compile; what this finds is which registered codes something emits.
+fn emitted_codes(files: &[PathBuf]) -> Vec<(String, PathBuf)> {
     let mut out = Vec::new();
     for file in files {
         let text = fs::read_to_string(file).expect("readable");
+        let text = text.split("#[cfg(test)]").next().unwrap_or("");
         let bytes = text.as_bytes();
+        for (i, _) in text.match_indices("codes::") {
+            let w = &bytes[i + 7..(i + 12).min(bytes.len())];
+            if w.len() == 5
+                && (w[0] == b'E' || w[0] == b'W')
+                && w[1..].iter().all(u8::is_ascii_digit)
+            {
+                out.push((text[i + 7..i + 12].to_string(), file.clone()));
+            }
+        }
+    }
+    out.sort();
+    out.dedup_by(|a, b| a.0 == b.0);
+    out
+}
+
+/// No code is written as a string literal outside the registries and tests: emitting sites
+/// use the typed constants (`codes::E0123`), which carry the severity.
+#[test]
+fn codes_are_emitted_through_the_registries_not_as_strings() {
+    let mut found = Vec::new();
+    for file in emitting_sources() {
+        if file.file_name().and_then(|n| n.to_str()) == Some("tests.rs") {
+            continue;
+        }
+        let text = fs::read_to_string(&file).expect("readable");
+        let code = text.split("#[cfg(test)]").next().unwrap_or("");
+        let bytes = code.as_bytes();
         for i in 0..bytes.len().saturating_sub(6) {
             let w = &bytes[i..i + 7];
             if w[0] == b'"'
@@ -113,13 +143,15 @@ fn code_literals(files: &[PathBuf]) -> Vec<(String, PathBuf)> {
                 && w[2..6].iter().all(u8::is_ascii_digit)
                 && w[6] == b'"'
             {
-                out.push((text[i + 1..i + 6].to_string(), file.clone()));
+                found.push(format!("{}: {}", file.display(), &code[i..i + 7]));
             }
         }
     }
-    out.sort();
-    out.dedup_by(|a, b| a.0 == b.0);
-    out
+    assert!(
+        found.is_empty(),
+        "code literals outside the registries:\n{}",
+        found.join("\n")
+    );
 }
 
 /// The library and application sources, without the registries (`codes.rs`) themselves.
@@ -179,7 +211,7 @@ fn every_code_is_registered_emitted_and_tested() {
         registered.len()
     );
     let mut problems = Vec::new();
-    let emitted = code_literals(&emitting_sources());
+    let emitted = emitted_codes(&emitting_sources());
     for (code, file) in &emitted {
         if !registered.iter().any(|(c, _)| c == code) {
             problems.push(format!(

@@ -4,6 +4,7 @@
 //! warnings that need the objects: one lacking an attribute a rule reads (W0231), and a
 //! hand-written fact that the rules contradict, with the numbers (W0230).
 
+use crate::codes;
 use std::collections::HashMap;
 
 use crate::ast;
@@ -82,8 +83,8 @@ pub(crate) fn check_static(ctx: &mut Ctx<'_>, checked: &CheckedDomain) {
             reported.push(rule.pred);
             let name = &checked.model.pred(rule.pred).name;
             ctx.error(
-                Diagnostic::error(
-                    "E0237",
+                Diagnostic::new(
+                    codes::E0237,
                     format!(
                         "`{name}` is derived, but action `{}` changes it",
                         action.name
@@ -307,8 +308,8 @@ pub(crate) fn warn_missing_attrs(
                 }
                 reported.push((oi, attr));
                 ctx.warning(
-                    Diagnostic::warning(
-                        "W0231",
+                    Diagnostic::new(
+                        codes::W0231,
                         format!("`{}` has no attribute `{name}`, which {what} reads", o.name),
                         o.span,
                     )
@@ -369,8 +370,8 @@ pub(crate) fn warn_contradicted(
             let args: Vec<String> = atom.args.iter().map(|&o| object_name(o)).collect();
             format!("{}({})", domain.pred(atom.pred).name, args.join(", "))
         };
-        let diag = Diagnostic::warning(
-            "W0230",
+        let diag = Diagnostic::new(
+            codes::W0230,
             format!("`{fact}` is written by hand, but the geometry says otherwise"),
             atom.span,
         )

@@ -2,6 +2,7 @@
 //! schemas (parameters, `uses`, conditions, effects, `do` blocks), into a `model::Domain`.
 //! Knows nothing of problems except which predicates they use (for the unused warning).
 
+use crate::codes;
 use std::collections::HashMap;
 
 use crate::ast::{self, Ident};
@@ -110,7 +111,7 @@ impl CheckedDomain {
                     self.model.name,
                     type_list(&self.model)
                 ));
-                ctx.unknown("E0201", "type", name, names, fallback);
+                ctx.unknown(codes::E0201, "type", name, names, fallback);
                 TypeId(0)
             }
         }
@@ -126,7 +127,7 @@ impl CheckedDomain {
     ) -> Option<PredId> {
         let Some(id) = self.pred_id(&name.name) else {
             let names = self.model.preds.iter().map(|p| p.name.as_str());
-            ctx.unknown("E0203", "predicate", name, names, None);
+            ctx.unknown(codes::E0203, "predicate", name, names, None);
             return None;
         };
         let pred = self.model.pred(id);
@@ -137,8 +138,8 @@ impl CheckedDomain {
                 .map(|&t| self.model.ty(t).name.as_str())
                 .collect();
             ctx.error(
-                Diagnostic::error(
-                    "E0211",
+                Diagnostic::new(
+                    codes::E0211,
                     format!(
                         "`{}` takes {} but {} {} given",
                         pred.name,
@@ -172,8 +173,8 @@ pub(crate) fn plural(n: usize, word: &str) -> String {
 /// ground atom); `decl` is where the argument's parameter or object is declared.
 /// E0210: a parameter declared twice in `owner` (an action, or `derive` with its head).
 pub(crate) fn parameter_twice(p: &ast::ParamDecl, owner: &str, first_span: Span) -> Diagnostic {
-    Diagnostic::error(
-        "E0210",
+    Diagnostic::new(
+        codes::E0210,
         format!("parameter `{}` of {owner} is declared twice", p.name.name),
         p.name.span,
     )
@@ -190,8 +191,8 @@ pub(crate) fn argument_type_mismatch(
     got: TypeId,
     decl: (Span, &str),
 ) -> Diagnostic {
-    Diagnostic::error(
-        "E0212",
+    Diagnostic::new(
+        codes::E0212,
         format!(
             "`{}` expects a `{}` here, but `{name}` is a `{}`",
             model.pred(pred).name,
@@ -254,8 +255,8 @@ pub(crate) fn check_domain(ctx: &mut Ctx<'_>, d: &ast::Domain, warn: bool) -> Ch
         if let Some(first) = checked.model.action_named(&action.name.name) {
             let first_span = checked.model.action(first).name_span;
             ctx.error(
-                Diagnostic::error(
-                    "E0206",
+                Diagnostic::new(
+                    codes::E0206,
                     format!("action `{}` is defined twice", action.name.name),
                     action.name.span,
                 )
@@ -275,8 +276,8 @@ fn declare_types(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain, d: &ast::Domain
     let mut declared: Vec<&ast::TypeDecl> = Vec::new();
     for decl in &d.types {
         if let Some(&first) = checked.type_index.get(&decl.name.name) {
-            let mut diag = Diagnostic::error(
-                "E0202",
+            let mut diag = Diagnostic::new(
+                codes::E0202,
                 format!("type `{}` is defined twice", decl.name.name),
                 decl.name.span,
             )
@@ -364,8 +365,8 @@ fn break_cycles(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain) {
             }
             chain.push(checked.model.types[first].name.as_str());
             let first_ty = &checked.model.types[first];
-            let mut diag = Diagnostic::error(
-                "E0213",
+            let mut diag = Diagnostic::new(
+                codes::E0213,
                 format!("cyclic subtypes: `{}` is its own supertype", first_ty.name),
                 first_ty.span,
             )
@@ -391,8 +392,8 @@ fn declare_preds(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain, d: &ast::Domain
         if let Some(&first) = checked.pred_index.get(&decl.name.name) {
             let first_span = checked.model.pred(first).span;
             ctx.error(
-                Diagnostic::error(
-                    "E0204",
+                Diagnostic::new(
+                    codes::E0204,
                     format!("predicate `{}` is defined twice", decl.name.name),
                     decl.name.span,
                 )
@@ -462,7 +463,7 @@ fn check_action(
             None => scope.unknown_param(
                 ctx,
                 name,
-                "E0217",
+                codes::E0217,
                 "`uses` must name parameters of the action",
             ),
         }
@@ -519,8 +520,8 @@ fn check_action(
     if let Some(first) = a.bodies.first() {
         for extra in bodies {
             ctx.error(
-                Diagnostic::error(
-                    "E0224",
+                Diagnostic::new(
+                    codes::E0224,
                     format!("action `{}` has more than one `do` block", a.name.name),
                     extra.keyword,
                 )
@@ -536,8 +537,8 @@ fn check_action(
             let in_body = a.bodies.iter().any(|b| mentions_word(&b.text, &p.name));
             if used.get(i) == Some(&false) && !in_body && !p.name.starts_with('_') {
                 ctx.warning(
-                    Diagnostic::warning(
-                        "W0202",
+                    Diagnostic::new(
+                        codes::W0202,
                         format!("parameter `{}` of `{}` is never used", p.name, a.name.name),
                         p.span,
                     )
@@ -579,8 +580,8 @@ fn compare_types(
     }
     let outcome = if equal { "never holds" } else { "always holds" };
     ctx.error(
-        Diagnostic::error(
-            "E0205",
+        Diagnostic::new(
+            codes::E0205,
             format!(
                 "`{}` is a `{}` and `{}` is a `{}`: no object is both, so this comparison {outcome}",
                 left.name,
@@ -633,14 +634,14 @@ impl ActionScope<'_> {
             self.unknown_param(
                 ctx,
                 name,
-                "E0209",
+                codes::E0209,
                 "inside an action, atoms name its parameters",
             );
         }
         found
     }
 
-    fn unknown_param(&self, ctx: &mut Ctx<'_>, name: &Ident, code: &'static str, rule: &str) {
+    fn unknown_param(&self, ctx: &mut Ctx<'_>, name: &Ident, code: codes::Code, rule: &str) {
         let names = self.params.iter().map(|p| p.name.as_str());
         let list: Vec<&str> = self.params.iter().map(|p| p.name.as_str()).collect();
         let fallback = if list.is_empty() {
@@ -708,8 +709,8 @@ pub(crate) fn warn_unused_preds(ctx: &mut Ctx<'_>, checked: &CheckedDomain) {
     for (pred, used) in checked.model.preds.iter().zip(&checked.pred_used) {
         if !used {
             ctx.warning(
-                Diagnostic::warning(
-                    "W0201",
+                Diagnostic::new(
+                    codes::W0201,
                     format!("predicate `{}` is never used", pred.name),
                     pred.span,
                 )

@@ -8,6 +8,7 @@
 #![allow(clippy::wildcard_enum_match_arm)]
 
 use crate::ast::{self, ExprKind, Ident};
+use crate::codes;
 use crate::diagnostic::Diagnostic;
 use crate::model::{self, AttrId, BinOp, CmpOp, Expr, Func, Term, TypeId};
 use crate::prelude::AttrShape;
@@ -62,7 +63,7 @@ pub(crate) struct ExprChecker<'a, 'c, 'd> {
 }
 
 fn type_error(message: String, span: Span, label: String, hint: &str) -> Diagnostic {
-    Diagnostic::error("E0232", message, span)
+    Diagnostic::new(codes::E0232, message, span)
         .with_label(label)
         .with_hint(hint)
 }
@@ -109,7 +110,7 @@ impl ExprChecker<'_, '_, '_> {
             );
             let context = format!(" in {}", self.scope.context);
             self.ctx.unknown_in(
-                "E0209",
+                codes::E0209,
                 "parameter",
                 &context,
                 name,
@@ -141,8 +142,8 @@ impl ExprChecker<'_, '_, '_> {
             None => format!("write one of its attributes, e.g. `{name}.length`"),
         };
         self.ctx.error(
-            Diagnostic::error(
-                "E0236",
+            Diagnostic::new(
+                codes::E0236,
                 format!(
                     "`{name}` is an object (a `{}`), not a number",
                     self.shapes.type_name(ty)
@@ -309,7 +310,7 @@ impl ExprChecker<'_, '_, '_> {
                         };
                         let context = format!(" for a `{ty_name}`");
                         self.ctx.unknown_in(
-                            "E0230",
+                            codes::E0230,
                             "attribute",
                             &context,
                             field,
@@ -422,7 +423,7 @@ impl ExprChecker<'_, '_, '_> {
             && constant(y) == Some(0.0)
         {
             self.ctx.error(
-                Diagnostic::error("E0233", "division by zero", b.span)
+                Diagnostic::new(codes::E0233, "division by zero", b.span)
                     .with_label("this is always 0")
                     .with_hint("divide by a number that is not zero"),
             );
@@ -513,8 +514,8 @@ impl ExprChecker<'_, '_, '_> {
         let Some(func) = Func::named(&name.name) else {
             if self.shapes.is_pred(&name.name) {
                 self.ctx.error(
-                    Diagnostic::error(
-                        "E0236",
+                    Diagnostic::new(
+                        codes::E0236,
                         format!("predicate `{}` inside an expression", name.name),
                         span,
                     )
@@ -526,7 +527,7 @@ impl ExprChecker<'_, '_, '_> {
             let names: Vec<&str> = Func::ALL.iter().map(|f| f.name()).collect();
             let fallback = format!("the functions are {}", super::quoted_list(&names));
             self.ctx.unknown(
-                "E0234",
+                codes::E0234,
                 "function",
                 name,
                 names.iter().copied(),
@@ -560,8 +561,8 @@ impl ExprChecker<'_, '_, '_> {
         };
         if !arity.contains(&args.len()) {
             self.ctx.error(
-                Diagnostic::error(
-                    "E0235",
+                Diagnostic::new(
+                    codes::E0235,
                     format!(
                         "`{}` takes {} but {} {} given",
                         func.name(),

@@ -2,6 +2,7 @@
 //! shapes from the prelude's table), `init` and `goal` atoms, into a `model::Problem`.
 //! Knows nothing of other problems or of planning.
 
+use crate::codes;
 use std::collections::HashMap;
 
 use indexmap::IndexMap;
@@ -30,8 +31,8 @@ pub(crate) fn check_problem(
             if let Some(&first) = index.get(name.name.as_str()) {
                 let first_span = objects.get(first.idx()).map_or(name.span, |o| o.span);
                 ctx.error(
-                    Diagnostic::error(
-                        "E0208",
+                    Diagnostic::new(
+                        codes::E0208,
                         format!("object `{}` is declared twice", name.name),
                         name.span,
                     )
@@ -63,7 +64,7 @@ pub(crate) fn check_problem(
     for lit in &p.init {
         if !lit.positive {
             ctx.error(
-                Diagnostic::error("E0216", format!("negative atom `!{}(…)` in `init`", lit.pred.name), lit.span)
+                Diagnostic::new(codes::E0216, format!("negative atom `!{}(…)` in `init`", lit.pred.name), lit.span)
                     .with_label("`init` lists only what is true")
                     .with_hint("everything not listed in `init` is false already (closed world): remove this line"),
             );
@@ -82,7 +83,7 @@ pub(crate) fn check_problem(
             let key = (lit.positive, atom.pred, atom.args.clone());
             if let Some(&first) = seen_goal.get(&key) {
                 ctx.warning(
-                    Diagnostic::warning("W0205", "this goal is listed twice", atom.span)
+                    Diagnostic::new(codes::W0205, "this goal is listed twice", atom.span)
                         .with_label("listed again here")
                         .with_secondary(first, "first listed here")
                         .with_hint("remove one of them"),
@@ -114,8 +115,8 @@ fn note_duplicate(
     let key = (atom.pred, atom.args.clone());
     match seen.get(&key) {
         Some(&first) => ctx.warning(
-            Diagnostic::warning(
-                "W0205",
+            Diagnostic::new(
+                codes::W0205,
                 format!("this fact is listed twice in {section}"),
                 atom.span,
             )
@@ -195,7 +196,7 @@ impl Ground<'_> {
                     name.name
                 ))
             };
-            ctx.unknown("E0207", "object", name, names, fallback);
+            ctx.unknown(codes::E0207, "object", name, names, fallback);
         }
         found
     }
@@ -222,8 +223,8 @@ fn check_attrs(
         let name = attr.name.name.as_str();
         if let Some(&first) = first_spans.get(name) {
             ctx.error(
-                Diagnostic::error(
-                    "E0220",
+                Diagnostic::new(
+                    codes::E0220,
                     format!("attribute `{name}` is given twice"),
                     attr.name.span,
                 )
@@ -248,7 +249,7 @@ fn check_attrs(
                 };
                 let context = format!(" for a `{ty_name}`");
                 ctx.unknown_in(
-                    "E0219",
+                    codes::E0219,
                     "attribute",
                     &context,
                     &attr.name,
@@ -259,8 +260,8 @@ fn check_attrs(
             };
             if let Some(found) = shape_mismatch(rule.shape, &value) {
                 ctx.error(
-                    Diagnostic::error(
-                        "E0218",
+                    Diagnostic::new(
+                        codes::E0218,
                         format!(
                             "attribute `{name}` of a `{}` must be {}, found {found}",
                             rule.ty,
@@ -313,8 +314,8 @@ fn warn_untouchable_objects(ctx: &mut Ctx<'_>, checked: &CheckedDomain, objects:
         reported.push(object.ty);
         let ty_name = &checked.model.ty(object.ty).name;
         ctx.warning(
-            Diagnostic::warning(
-                "W0203",
+            Diagnostic::new(
+                codes::W0203,
                 format!("no action takes an object of type `{ty_name}`"),
                 object.span,
             )

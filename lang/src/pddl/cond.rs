@@ -3,6 +3,7 @@
 //! (`pddl/numeric.rs`). Disjunction, implication, quantifiers, conditional effects, preferences
 //! and numeric effects are refused by name at their place; cost increments are dropped.
 
+use crate::codes;
 use crate::model::{Atom, Condition, Literal, ObjectId, Param, Term, TypeId};
 use crate::pddl::reader::{Feature, Reader};
 use crate::pddl::sexp::Sexp;
@@ -124,7 +125,7 @@ impl Reader {
     ) -> Option<Condition> {
         self.note_use(Feature::Equality, span);
         let [_, a, b] = items else {
-            self.error("E0409", "`=` takes two arguments", span);
+            self.error(codes::E0409, "`=` takes two arguments", span);
             return None;
         };
         if a.list().is_some() || b.list().is_some() || a.word().is_some_and(is_number) {
@@ -146,7 +147,11 @@ impl Reader {
         let head = items.first()?;
         let (name, name_span) = self.plain_name(head, "a predicate name")?;
         let Some(&pred) = self.pred_ids.get(&name) else {
-            let d = self.error("E0408", format!("unknown predicate `{name}`"), name_span);
+            let d = self.error(
+                codes::E0408,
+                format!("unknown predicate `{name}`"),
+                name_span,
+            );
             d.hint = Some("declare it in `(:predicates …)`".to_string());
             return None;
         };
@@ -159,7 +164,7 @@ impl Reader {
                 args.len()
             );
             let decl = self.domain.pred(pred).span;
-            self.error("E0409", msg, span)
+            self.error(codes::E0409, msg, span)
                 .secondary
                 .push(crate::diagnostic::Label {
                     span: decl,
@@ -197,7 +202,7 @@ impl Reader {
         if w.starts_with('?') {
             let Some(params) = params else {
                 self.error(
-                    "E0410",
+                    codes::E0410,
                     format!("`{w}` is a variable, but a goal or `:init` names objects"),
                     span,
                 );
@@ -210,7 +215,7 @@ impl Reader {
                 } else {
                     format!("parameters: {}", names.join(" "))
                 };
-                self.error("E0410", format!("unknown variable `{w}`"), span)
+                self.error(codes::E0410, format!("unknown variable `{w}`"), span)
                     .hint = Some(hint);
                 return None;
             };
@@ -250,7 +255,7 @@ impl Reader {
                 "declare it in `(:objects …)`",
             )
         };
-        self.error("E0411", msg, span).hint = Some(hint.to_string());
+        self.error(codes::E0411, msg, span).hint = Some(hint.to_string());
         None
     }
 
@@ -260,7 +265,7 @@ impl Reader {
             self.domain.ty(ty).name,
             self.domain.ty(want).name
         );
-        self.error("E0413", msg, span);
+        self.error(codes::E0413, msg, span);
     }
 
     /// A conjunction of effects: literals; cost increments are dropped.
@@ -335,7 +340,7 @@ impl Reader {
             self.costs = true;
             let span = items.get(1).map_or_else(Span::default, Sexp::span);
             self.warning(
-                "W0402",
+                codes::W0402,
                 "`total-cost` is ignored: plans are found as if every action cost the same",
                 span,
             );

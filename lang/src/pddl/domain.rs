@@ -2,6 +2,7 @@
 //! functions (cost functions only) and actions, read in that order whatever order the file
 //! uses; every construct outside STRIPS is refused by name at its place.
 
+use crate::codes;
 use crate::model::{Action, Param, Predicate, Type, TypeId};
 use crate::pddl::reader::{Feature, Reader};
 use crate::pddl::sexp::Sexp;
@@ -113,8 +114,12 @@ impl Reader {
             if cyclic {
                 let span = self.domain.types[i].span;
                 let name = self.domain.types[i].name.clone();
-                self.error("E0415", format!("type `{name}` is its own ancestor"), span)
-                    .hint = Some("the `:types` hierarchy must not loop".to_string());
+                self.error(
+                    codes::E0415,
+                    format!("type `{name}` is its own ancestor"),
+                    span,
+                )
+                .hint = Some("the `:types` hierarchy must not loop".to_string());
                 self.domain.types[i].parents = vec![TypeId(0)];
             }
             if self.domain.types[i].parents.is_empty() {
@@ -200,7 +205,7 @@ impl Reader {
                 Some("total-cost") => {
                     if !self.costs {
                         self.costs = true;
-                        self.warning("W0402", "`total-cost` is ignored: plans are found as if every action cost the same", f.span())
+                        self.warning(codes::W0402, "`total-cost` is ignored: plans are found as if every action cost the same", f.span())
                             .hint = Some("declare `:action-costs`; its effects and `:metric` are dropped".to_string());
                     }
                 }
@@ -217,7 +222,7 @@ impl Reader {
             .and_then(|n| self.plain_name(n, "an action name"))
         else {
             if items.len() < 2 {
-                self.error("E0404", "an action needs a name", s.span());
+                self.error(codes::E0404, "an action needs a name", s.span());
             }
             return;
         };
@@ -248,7 +253,7 @@ impl Reader {
                         i += 2;
                     }
                     _ => {
-                        self.error("E0404", format!("`{k}` needs a value"), key.span());
+                        self.error(codes::E0404, format!("`{k}` needs a value"), key.span());
                         i += 1;
                     }
                 },
@@ -283,7 +288,7 @@ impl Reader {
                 }
                 other => {
                     let msg = format!("unknown action field `{other}`");
-                    self.error("E0404", msg, v.span()).hint = Some(
+                    self.error(codes::E0404, msg, v.span()).hint = Some(
                         "an action has `:parameters`, `:precondition` and `:effect`".to_string(),
                     );
                 }
@@ -335,7 +340,11 @@ impl Reader {
             .collect();
         for p in inside {
             let Some(vars) = p.text.strip_prefix("uses") else {
-                self.warning("W0406", "unknown `asmplan:` comment; it is ignored", p.span);
+                self.warning(
+                    codes::W0406,
+                    "unknown `asmplan:` comment; it is ignored",
+                    p.span,
+                );
                 continue;
             };
             for var in vars.split_whitespace() {
@@ -344,7 +353,7 @@ impl Reader {
                     Some(_) => {}
                     None => {
                         self.error(
-                            "E0410",
+                            codes::E0410,
                             format!("`{var}` is not a parameter of this action"),
                             p.span,
                         );

@@ -2,6 +2,7 @@
 //! its byte span; `;` comments are skipped except asmplan's own `; asmplan:` pragmas, which
 //! are kept aside. Knows nothing of what the words mean.
 
+use crate::codes;
 use crate::diagnostic::Diagnostic;
 use crate::span::{FileId, Span};
 
@@ -72,8 +73,8 @@ pub fn lex(file: FileId, text: &str) -> Lexed {
             let span = Span::new(file, start, end);
             match bad {
                 Some((i, ch)) => diags.push(
-                    Diagnostic::error(
-                        "E0401",
+                    Diagnostic::new(
+                        codes::E0401,
                         format!("unexpected character {ch:?} in a PDDL name"),
                         Span::new(file, i, i + ch.len_utf8()),
                     )

@@ -6,6 +6,7 @@
 //! binding of those parameters where the conditions hold. Attributes never change, so this is
 //! exact.
 
+use crate::codes;
 use std::borrow::Cow;
 use std::collections::HashSet;
 
@@ -204,7 +205,7 @@ impl Reader {
         }
         if params.len() != 1 {
             let d = self.error(
-                "E0405",
+                codes::E0405,
                 format!(
                     "the numeric function `{name}` of {} arguments is not supported",
                     params.len()
@@ -258,7 +259,7 @@ impl Reader {
             _ => CmpOp::Eq,
         };
         let [_, a, b] = items else {
-            self.error("E0409", format!("`{head}` takes two arguments"), span);
+            self.error(codes::E0409, format!("`{head}` takes two arguments"), span);
             return;
         };
         let (Some(a), Some(b)) = (self.numeric_expr(a, params), self.numeric_expr(b, params))
@@ -313,7 +314,7 @@ impl Reader {
                 }
                 _ => {
                     self.error(
-                        "E0409",
+                        codes::E0409,
                         format!("`{head}` given {} arguments", args.len()),
                         s.span(),
                     );
@@ -323,7 +324,7 @@ impl Reader {
         }
         let Some(&(attr, ty, decl)) = self.functions.get(head) else {
             let d = self.error(
-                "E0404",
+                codes::E0404,
                 format!("`{head}` is not a numeric function of this domain"),
                 s.span(),
             );
@@ -334,7 +335,7 @@ impl Reader {
         };
         let [arg] = args else {
             let d = self.error(
-                "E0409",
+                codes::E0409,
                 format!("`{head}` takes 1 argument, found {}", args.len()),
                 s.span(),
             );
@@ -387,7 +388,7 @@ impl Reader {
                 "`{name}` of `{}` is set twice; the last value is kept",
                 object.name
             );
-            self.warning("W0406", msg, span);
+            self.warning(codes::W0406, msg, span);
         }
         if let Some(object) = self.objects.get_mut(o.idx()) {
             object.attrs.insert(name, (Value::Number(n), span));
@@ -405,7 +406,7 @@ impl Reader {
             return false;
         }
         let d = self.error(
-            "E0405",
+            codes::E0405,
             format!("`{head}` changes the numeric function `{name}`: changing numeric fluents are not supported"),
             span,
         );

@@ -1,6 +1,7 @@
 //! The sections of `(define (problem …) …)`: the domain it names, requirements, objects,
 //! the initial state (true atoms only; cost assignments dropped) and the goal.
 
+use crate::codes;
 use crate::model::{Condition, GroundAtom, GroundLiteral, Term};
 use crate::pddl::reader::Reader;
 use crate::pddl::sexp::Sexp;
@@ -50,7 +51,7 @@ impl Reader {
                 Some(":metric") => {
                     if !self.costs {
                         self.warning(
-                            "W0405",
+                            codes::W0405,
                             "`:metric` is ignored: asmplan looks for plans with few steps",
                             s.span(),
                         );
@@ -60,7 +61,7 @@ impl Reader {
                     self.unsupported("`(:constraints …)`", ":constraints", s.span())
                 }
                 Some(":length") => {
-                    self.warning("W0406", "`:length` is ignored", s.span());
+                    self.warning(codes::W0406, "`:length` is ignored", s.span());
                 }
                 _ => self.malformed(
                     "a problem section such as `(:objects …)`, `(:init …)` or `(:goal …)`",
@@ -69,7 +70,7 @@ impl Reader {
             }
         }
         if !goal_seen {
-            self.error("E0404", "the problem has no `(:goal …)`", whole)
+            self.error(codes::E0404, "the problem has no `(:goal …)`", whole)
                 .primary
                 .message = "this problem".to_string();
         }
@@ -90,7 +91,7 @@ impl Reader {
                 self.domain.name
             );
             let domain_span = self.domain.span;
-            self.warning("W0403", msg, list.get(1).map_or(s.span(), Sexp::span))
+            self.warning(codes::W0403, msg, list.get(1).map_or(s.span(), Sexp::span))
                 .secondary
                 .push(crate::diagnostic::Label {
                     span: domain_span,
@@ -111,7 +112,7 @@ impl Reader {
                 if self.costs || fluent == Some("total-cost") {
                     if !self.costs {
                         self.costs = true;
-                        self.warning("W0402", "`total-cost` is ignored: plans are found as if every action cost the same", fact.span());
+                        self.warning(codes::W0402, "`total-cost` is ignored: plans are found as if every action cost the same", fact.span());
                     }
                 } else {
                     self.unsupported(
@@ -123,7 +124,7 @@ impl Reader {
             }
             Some("not") => {
                 let d = self.error(
-                    "E0404",
+                    codes::E0404,
                     "`:init` lists the atoms that are true; a negation has no place there",
                     fact.span(),
                 );

@@ -2,6 +2,7 @@
 //! built, name tables (lower-case), declared requirements and first uses of features, and the
 //! diagnostics so far. Also typed lists (`a b - t`) and type resolution, `either` included.
 
+use crate::codes;
 use crate::diagnostic::Diagnostic;
 use crate::model::{Domain, Object, ObjectId, PredId, Type, TypeId};
 use crate::pddl::lexer::Pragma;
@@ -104,20 +105,20 @@ impl Reader {
 
     pub fn error(
         &mut self,
-        code: &'static str,
+        code: codes::Code,
         message: impl Into<String>,
         span: Span,
     ) -> &mut Diagnostic {
-        self.push(Diagnostic::error(code, message, span))
+        self.push(Diagnostic::new(code, message, span))
     }
 
     pub fn warning(
         &mut self,
-        code: &'static str,
+        code: codes::Code,
         message: impl Into<String>,
         span: Span,
     ) -> &mut Diagnostic {
-        self.push(Diagnostic::warning(code, message, span))
+        self.push(Diagnostic::new(code, message, span))
     }
 
     fn push(&mut self, mut d: Diagnostic) -> &mut Diagnostic {
@@ -132,7 +133,8 @@ impl Reader {
     /// Something is not where PDDL expects it.
     pub fn malformed(&mut self, expected: &str, found: &Sexp) {
         let msg = format!("expected {expected}, found {}", found.describe());
-        self.error("E0404", msg, found.span()).primary.message = format!("expected {expected}");
+        self.error(codes::E0404, msg, found.span()).primary.message =
+            format!("expected {expected}");
     }
 
     /// A construct asmplan does not read, named at its place.
@@ -141,7 +143,7 @@ impl Reader {
         let hint = format!(
             "asmplan reads STRIPS with :typing, :negative-preconditions and :equality; {what} needs {requirement}"
         );
-        let d = self.error("E0405", msg, span);
+        let d = self.error(codes::E0405, msg, span);
         d.primary.message = "unsupported".to_string();
         d.hint = Some(hint);
     }
@@ -183,14 +185,18 @@ impl Reader {
                         self.type_spec(t)
                     }
                     None => {
-                        self.error("E0404", "expected a type after `-`", item.span())
+                        self.error(codes::E0404, "expected a type after `-`", item.span())
                             .primary
                             .message = "a type name should follow".to_string();
                         None
                     }
                 };
                 if group_start == out.len() {
-                    self.error("E0404", format!("expected {what} before `-`"), item.span());
+                    self.error(
+                        codes::E0404,
+                        format!("expected {what} before `-`"),
+                        item.span(),
+                    );
                 }
                 for entry in out.iter_mut().skip(group_start) {
                     entry.ty = spec.clone();
@@ -225,7 +231,7 @@ impl Reader {
                     }
                 }
                 if members.is_empty() {
-                    self.error("E0404", "`(either)` names no type", *span);
+                    self.error(codes::E0404, "`(either)` names no type", *span);
                     return None;
                 }
                 Some(TypeSpec::Either(members, *span))
@@ -286,7 +292,7 @@ impl Reader {
                         _ => format!("declared types: {} and {more} more", names.join(", ")),
                     }
                 };
-                self.error("E0407", format!("unknown type `{name}`"), span)
+                self.error(codes::E0407, format!("unknown type `{name}`"), span)
                     .hint = Some(hint);
                 None
             }
@@ -324,7 +330,7 @@ impl Reader {
             let old_span = old_obj.span;
             if old_obj.ty == ty {
                 self.warning(
-                    "W0406",
+                    codes::W0406,
                     format!("`{name}` is declared twice; the second is ignored"),
                     span,
                 )
@@ -335,7 +341,7 @@ impl Reader {
                 });
             } else {
                 let d = self.error(
-                    "E0412",
+                    codes::E0412,
                     format!("`{name}` is declared twice with different types"),
                     span,
                 );
@@ -358,33 +364,42 @@ impl Reader {
 
     /// Report a name defined twice (types, predicates, actions, parameters).
     pub fn duplicate(&mut self, what: &str, name: &str, span: Span, first: Span) {
-        self.error("E0412", format!("{what} `{name}` is defined twice"), span)
-            .secondary
-            .push(crate::diagnostic::Label {
-                span: first,
-                message: "first defined here".to_string(),
-            });
+        self.error(
+            codes::E0412,
+            format!("{what} `{name}` is defined twice"),
+            span,
+        )
+        .secondary
+        .push(crate::diagnostic::Label {
+            span: first,
+            message: "first defined here".to_string(),
+        });
     }
 }
 
 /// The text under a diagnostic's span when its reader gave none.
 fn default_label(code: &str) -> &'static str {
-    match code {
-        "E0404" => "not expected here",
-        "E0405" => "unsupported",
-        "E0406" => "unknown requirement",
-        "E0407" => "no such type",
-        "E0408" => "no such predicate",
-        "E0409" => "wrong number of arguments",
-        "E0410" => "not a parameter of this action",
-        "E0411" => "not declared",
-        "E0412" => "defined again here",
-        "E0413" => "type does not fit",
-        "E0415" => "in a cycle",
-        "W0401" => "not supported",
-        "W0402" | "W0405" | "W0406" => "ignored",
-        "W0403" => "another domain",
-        "W0404" => "requirement not declared",
-        _ => "here",
-    }
+    const LABELS: &[(codes::Code, &str)] = &[
+        (codes::E0404, "not expected here"),
+        (codes::E0405, "unsupported"),
+        (codes::E0406, "unknown requirement"),
+        (codes::E0407, "no such type"),
+        (codes::E0408, "no such predicate"),
+        (codes::E0409, "wrong number of arguments"),
+        (codes::E0410, "not a parameter of this action"),
+        (codes::E0411, "not declared"),
+        (codes::E0412, "defined again here"),
+        (codes::E0413, "type does not fit"),
+        (codes::E0415, "in a cycle"),
+        (codes::W0401, "not supported"),
+        (codes::W0402, "ignored"),
+        (codes::W0405, "ignored"),
+        (codes::W0406, "ignored"),
+        (codes::W0403, "another domain"),
+        (codes::W0404, "requirement not declared"),
+    ];
+    LABELS
+        .iter()
+        .find(|(c, _)| c.code == code)
+        .map_or("here", |&(_, label)| label)
 }

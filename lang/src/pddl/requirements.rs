@@ -1,6 +1,7 @@
 //! `:requirements`: which are read, which are ignored with a warning, which are refused, and
 //! what each implies; at the end, a warning for each feature used without its requirement.
 
+use crate::codes;
 use crate::pddl::reader::{Feature, Reader};
 use crate::pddl::sexp::Sexp;
 
@@ -89,7 +90,7 @@ impl Reader {
                 // Read as is.
             } else if req == ":action-costs" {
                 self.costs = true;
-                self.warning("W0402", "`:action-costs` is ignored: plans are found as if every action cost the same", span)
+                self.warning(codes::W0402, "`:action-costs` is ignored: plans are found as if every action cost the same", span)
                     .hint = Some(
                     "`(increase (total-cost) …)` effects, cost functions and `:metric` are dropped; the plans stay valid".to_string(),
                 );
@@ -97,7 +98,7 @@ impl Reader {
                 let msg = format!(
                     "requirement `{req}` is not supported; its constructs ({what}) are errors where they appear"
                 );
-                self.warning("W0401", msg, span).hint = Some(
+                self.warning(codes::W0401, msg, span).hint = Some(
                     "asmplan reads STRIPS with :typing, :negative-preconditions and :equality"
                         .to_string(),
                 );
@@ -108,7 +109,7 @@ impl Reader {
                     span,
                 );
             } else {
-                self.error("E0406", format!("unknown requirement `{req}`"), span)
+                self.error(codes::E0406, format!("unknown requirement `{req}`"), span)
                     .hint = Some(format!(
                     "supported: {}; `:action-costs` is read and ignored",
                     SUPPORTED.join(" ")
@@ -134,7 +135,7 @@ impl Reader {
             let req = feature.requirement();
             if !self.declared.contains(req) {
                 self.warning(
-                    "W0404",
+                    codes::W0404,
                     format!("this needs `{req}`, which is not declared in `:requirements`"),
                     span,
                 )

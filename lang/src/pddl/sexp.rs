@@ -4,6 +4,7 @@
 //! end of the file are closed there (one error). Knows nothing of PDDL's vocabulary beyond
 //! the names of its sections.
 
+use crate::codes;
 use crate::diagnostic::Diagnostic;
 use crate::pddl::lexer::Tok;
 use crate::span::Span;
@@ -110,7 +111,7 @@ pub fn parse(toks: &[(Tok, Span)], eof: Span, diags: &mut Vec<Diagnostic>) -> Ve
                 {
                     let unclosed = stack.get(depth).map_or(*span, |f| f.open);
                     diags.push(
-                        Diagnostic::error("E0402", "this `(` is never closed", unclosed)
+                        Diagnostic::new(codes::E0402, "this `(` is never closed", unclosed)
                             .with_label("opened here")
                             .with_secondary(*span, "a new section starts here")
                             .with_hint("add the missing `)` before the next section"),
@@ -121,8 +122,8 @@ pub fn parse(toks: &[(Tok, Span)], eof: Span, diags: &mut Vec<Diagnostic>) -> Ve
                 }
                 if stack.len() >= MAX_DEPTH {
                     diags.push(
-                        Diagnostic::error(
-                            "E0404",
+                        Diagnostic::new(
+                            codes::E0404,
                             format!("parentheses nested deeper than {MAX_DEPTH}"),
                             *span,
                         )
@@ -152,7 +153,7 @@ pub fn parse(toks: &[(Tok, Span)], eof: Span, diags: &mut Vec<Diagnostic>) -> Ve
                     stray_run = Some((i, n + 1));
                 } else if stack.is_empty() {
                     diags.push(
-                        Diagnostic::error("E0403", "unexpected `)`", *span)
+                        Diagnostic::new(codes::E0403, "unexpected `)`", *span)
                             .with_label("nothing to close here")
                             .with_hint("remove it, or look for a `)` too many just before"),
                     );
@@ -173,7 +174,7 @@ pub fn parse(toks: &[(Tok, Span)], eof: Span, diags: &mut Vec<Diagnostic>) -> Ve
     if let Some(first) = stack.first() {
         let innermost = stack.last().map_or(first.open, |f| f.open);
         diags.push(
-            Diagnostic::error("E0402", "this `(` is never closed", innermost)
+            Diagnostic::new(codes::E0402, "this `(` is never closed", innermost)
                 .with_label("opened here")
                 .with_secondary(eof, "the file ends here")
                 .with_hint("add the missing `)`"),
