@@ -267,10 +267,10 @@ pub const W0205: Code = Code::warning(
     "W0205",
     r#"a fact listed twice in `init`, or a goal listed twice."#,
 );
-/// `W0230`: a fact written by hand in `init` that the `derive` rules, with every attribute they read known, do not derive; the label gives the measured numbers (e.g. the distance against the reach). The fact is kept.
+/// `W0230`: a fact written by hand in `init` that the `derive` rules, with every attribute they read known, do not derive; the label gives the measured numbers (e.g. the distance against the reach, or an angle and what it must be: "is 0, not 90 within 5"). The fact is kept.
 pub const W0230: Code = Code::warning(
     "W0230",
-    r#"a fact written by hand in `init` that the `derive` rules, with every attribute they read known, do not derive; the label gives the measured numbers (e.g. the distance against the reach). The fact is kept."#,
+    r#"a fact written by hand in `init` that the `derive` rules, with every attribute they read known, do not derive; the label gives the measured numbers (e.g. the distance against the reach, or an angle and what it must be: "is 0, not 90 within 5"). The fact is kept."#,
 );
 /// `W0231`: an object that has attributes but lacks one a `derive` rule or numeric condition reads: nothing is derived about it.
 pub const W0231: Code = Code::warning(

@@ -367,7 +367,7 @@ pub fn why_false(
     match expr {
         Expr::Binary(BinOp::And, a, b) => why_false(a, args, table, names, object_name)
             .or_else(|| why_false(b, args, table, names, object_name)),
-        Expr::Compare(_, a, b, _) => {
+        Expr::Compare(op, a, b, tol) => {
             let mut parts = Vec::new();
             for side in [a, b] {
                 if !matches!(**side, Expr::Number(_))
@@ -375,6 +375,25 @@ pub fn why_false(
                 {
                     parts.push(format!("`{}` is {}", show(side, names), fmt_val(v)));
                 }
+            }
+            // Against a literal the literal is the requirement: say it ("is 0, not 90 within 5").
+            let wanted = match (&**a, &**b) {
+                (_, Expr::Number(n)) if !matches!(**a, Expr::Number(_)) => Some((*op, *n)),
+                (Expr::Number(n), _) if !matches!(**b, Expr::Number(_)) => {
+                    Some((op.mirrored(), *n))
+                }
+                _ => None,
+            };
+            if let (Some((op, n)), [part]) = (wanted, parts.as_slice()) {
+                let within = match tol.as_deref().map(|t| eval(t, args, table)) {
+                    Some(Ok(Val::Num(t))) => format!(" within {}", fmt_num(t)),
+                    _ => String::new(),
+                };
+                let req = match op {
+                    CmpOp::Eq => fmt_num(n),
+                    other => format!("{} {}", other.symbol(), fmt_num(n)),
+                };
+                return Some(format!("{part}, not {req}{within}"));
             }
             match parts.is_empty() {
                 true => Some(format!("`{}` is false", show(expr, names))),

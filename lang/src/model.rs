@@ -294,6 +294,17 @@ impl CmpOp {
             CmpOp::Ne => "!=",
         }
     }
+
+    /// The operator with its sides swapped: `a < b` is `b > a`.
+    pub fn mirrored(self) -> CmpOp {
+        match self {
+            CmpOp::Lt => CmpOp::Gt,
+            CmpOp::Le => CmpOp::Ge,
+            CmpOp::Gt => CmpOp::Lt,
+            CmpOp::Ge => CmpOp::Le,
+            CmpOp::Eq | CmpOp::Ne => self,
+        }
+    }
 }
 
 /// The built-in functions of expressions.
