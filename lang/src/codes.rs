@@ -354,10 +354,10 @@ pub const W0403: Code = Code::warning(
     "W0403",
     r#"the problem names another domain than the one read."#,
 );
-/// `W0404`: a feature used without its requirement declared.
+/// `W0404`: a feature used without its requirement declared (types, negative preconditions, equality, numeric functions and comparisons; a function under `:action-costs` needs no more).
 pub const W0404: Code = Code::warning(
     "W0404",
-    r#"a feature used without its requirement declared."#,
+    r#"a feature used without its requirement declared (types, negative preconditions, equality, numeric functions and comparisons; a function under `:action-costs` needs no more)."#,
 );
 /// `W0405`: `:metric` ignored.
 pub const W0405: Code = Code::warning("W0405", r#"`:metric` ignored."#);

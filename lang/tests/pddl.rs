@@ -266,6 +266,23 @@ fn unsupported_sections_and_numeric_fluents() {
 }
 
 #[test]
+fn numeric_functions_without_their_requirement_are_a_warning() {
+    let domain = "(define (domain d) (:requirements :strips :typing) (:types t)
+  (:predicates (p ?x - t)) (:functions (fuel ?x - t))
+  (:action a :parameters (?x - t) :precondition (> (fuel ?x) 1) :effect (p ?x)))";
+    let problem =
+        "(define (problem q) (:domain d) (:objects o - t) (:init (= (fuel o) 3)) (:goal (p o)))";
+    let out = check_diagnostics(domain, problem);
+    assert_eq!(
+        out, "W0404 d2:40 this needs `:numeric-fluents`, which is not declared in `:requirements`",
+        "one warning, at the first function"
+    );
+    // Declared, it is read without a word.
+    let declared = domain.replace(":strips :typing", ":strips :typing :numeric-fluents");
+    assert_eq!(check_diagnostics(&declared, problem), "");
+}
+
+#[test]
 fn action_costs_are_ignored_with_one_warning() {
     let out = check_diagnostics(
         "(define (domain d) (:requirements :strips :action-costs) (:predicates (p ?x) (q ?x))

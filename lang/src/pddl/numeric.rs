@@ -182,7 +182,7 @@ pub fn as_strips(program: &Program) -> Cow<'_, Program> {
 // ---- Numbers on the way in: functions of one object as attributes ----
 
 use crate::model::{AttrId, BinOp, CmpOp, NumCond, Param, TypeId, Value};
-use crate::pddl::reader::Reader;
+use crate::pddl::reader::{Feature, Reader};
 use crate::pddl::sexp::Sexp;
 use crate::span::Span;
 
@@ -192,6 +192,10 @@ impl Reader {
     /// object, or of several, has no attribute form and is refused at its place (ignored with
     /// `:action-costs`, as a cost function).
     pub(super) fn numeric_function(&mut self, f: &Sexp) {
+        // `:action-costs` allows static functions for costs; anything else needs the fluents.
+        if !self.declared.contains(":action-costs") {
+            self.note_use(Feature::NumericFluents, f.span());
+        }
         let parts = f.list().unwrap_or_default();
         let Some((name, name_span)) = parts
             .first()
@@ -243,6 +247,7 @@ impl Reader {
         params: Option<&[Param]>,
         negated: bool,
     ) {
+        self.note_use(Feature::NumericFluents, span);
         let Some(params) = params else {
             self.unsupported(
                 "a numeric comparison in a goal",

@@ -32,6 +32,8 @@ pub enum Feature {
     Typing,
     NegativePreconditions,
     Equality,
+    /// Functions other than `total-cost`, and numeric comparisons.
+    NumericFluents,
 }
 
 impl Feature {
@@ -40,6 +42,7 @@ impl Feature {
             Feature::Typing => ":typing",
             Feature::NegativePreconditions => ":negative-preconditions",
             Feature::Equality => ":equality",
+            Feature::NumericFluents => ":numeric-fluents",
         }
     }
 }
