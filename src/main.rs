@@ -29,9 +29,7 @@ fn main() -> ExitCode {
             let argv: Vec<String> = std::env::args().collect();
             if e.use_stderr() && argv.iter().any(|a| a == "--json") {
                 let command = argv.get(1).map_or("asmplan", String::as_str);
-                let first = text.lines().next().unwrap_or("bad usage");
-                let message = first.strip_prefix("error: ").unwrap_or(first);
-                let failure = app::Failure::Usage(message.to_string());
+                let failure = app::Failure::Usage(usage_message(&text));
                 out::println(&failure.to_json(command).to_string());
             } else if e.use_stderr() {
                 out::eprint(&text);
@@ -57,4 +55,19 @@ fn main() -> ExitCode {
         cli::Command::Serve(args) => serve::run(&args),
     };
     ExitCode::from(out::finish(code))
+}
+
+/// clap's error as one line for JSON: its first line with the indented lines that complete it
+/// ("the following required arguments were not provided: --pddl <PDDL>").
+fn usage_message(text: &str) -> String {
+    let mut lines = text.lines();
+    let first = lines.next().unwrap_or("bad usage");
+    let mut message = first.strip_prefix("error: ").unwrap_or(first).to_string();
+    for more in lines.take_while(|l| l.starts_with("  ") && !l.trim().is_empty()) {
+        if !more.trim_start().starts_with("tip:") {
+            message.push(' ');
+            message.push_str(more.trim());
+        }
+    }
+    message
 }

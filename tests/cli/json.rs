@@ -68,6 +68,7 @@ fn every_command_prints_json_on_failure() {
             2,
             "usage",
         ),
+        (vec!["export", "--json", "examples/corner.asm"], 2, "usage"),
         (
             vec!["export", "--json", "no/such.asm", "--pddl", "/nonexistent"],
             2,
@@ -99,6 +100,12 @@ fn every_command_prints_json_on_failure() {
             );
         }
     }
+    // A usage error names what is missing, not only clap's first line.
+    let v = json(&asmplan(&["export", "--json", "examples/corner.asm"]));
+    assert_eq!(
+        v["error"]["message"],
+        "the following required arguments were not provided: --pddl <PDDL>"
+    );
 }
 
 #[test]
