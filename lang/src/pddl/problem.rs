@@ -2,7 +2,7 @@
 //! the initial state (true atoms only; cost assignments dropped) and the goal.
 
 use crate::codes;
-use crate::model::{Condition, GroundAtom, GroundLiteral, Term};
+use crate::model::{Atom, Condition, GroundAtom, GroundLiteral, Term};
 use crate::pddl::reader::Reader;
 use crate::pddl::sexp::Sexp;
 use crate::span::Span;
@@ -145,19 +145,7 @@ impl Reader {
             }
             Some(_) => {
                 if let Some(atom) = self.atom(items, fact.span(), None) {
-                    let args = atom
-                        .args
-                        .iter()
-                        .filter_map(|t| match t {
-                            Term::Object(o) => Some(*o),
-                            Term::Param(_) => None,
-                        })
-                        .collect();
-                    out.push(GroundAtom {
-                        pred: atom.pred,
-                        args,
-                        span: atom.span,
-                    });
+                    out.push(grounded(&atom));
                 }
             }
             None => self.malformed("an atom such as `(at a b)`", fact),
@@ -169,25 +157,10 @@ impl Reader {
         self.precondition(g, None, &mut conds);
         for c in conds {
             match c {
-                Condition::Lit(lit) => {
-                    let args = lit
-                        .atom
-                        .args
-                        .iter()
-                        .filter_map(|t| match t {
-                            Term::Object(o) => Some(*o),
-                            Term::Param(_) => None,
-                        })
-                        .collect();
-                    out.push(GroundLiteral {
-                        positive: lit.positive,
-                        atom: GroundAtom {
-                            pred: lit.atom.pred,
-                            args,
-                            span: lit.atom.span,
-                        },
-                    });
-                }
+                Condition::Lit(lit) => out.push(GroundLiteral {
+                    positive: lit.positive,
+                    atom: grounded(&lit.atom),
+                }),
                 Condition::Eq { span, .. } => {
                     self.unsupported(
                         "an equality in a goal",
@@ -197,5 +170,22 @@ impl Reader {
                 }
             }
         }
+    }
+}
+
+/// An atom read without parameters (in `:init` or `:goal`) as a ground atom.
+fn grounded(atom: &Atom) -> GroundAtom {
+    let args = atom
+        .args
+        .iter()
+        .filter_map(|t| match t {
+            Term::Object(o) => Some(*o),
+            Term::Param(_) => None,
+        })
+        .collect();
+    GroundAtom {
+        pred: atom.pred,
+        args,
+        span: atom.span,
     }
 }
