@@ -9,12 +9,12 @@ use crate::layout::{
     FastenerGeom, JAW_OPEN_GAP, JAW_THICK, Layout, PAD_HALF, PAD_OFFSET, PAD_TOP, PlanPose,
     RAIL_EDGE, RobotGeom, Start, TRAY_TOP, TubeGeom,
 };
+use crate::moves::Track;
 use crate::physics::{
     G_ARM, G_FINGER, G_JAW, G_STATIC, G_TUBE, Part, Phys, from_pose, groups, to_pose,
 };
 use crate::report::{Event, Failure, StepRecord, WeldRecord};
 use crate::trace::{ArmOut, Trace};
-use crate::tracks::Track;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 use stdlib::SceneSpec;

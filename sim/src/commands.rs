@@ -5,14 +5,15 @@
 //! a free tube; a clamp is worked only by an arm that reaches it. Every tool path is checked for
 //! reach and joint limits before it is driven.
 
+use crate::cause::{Cause, PartName, Place};
 use crate::cell::{Cell, plan_iso};
 use crate::judge;
 use crate::layout::{JAW_OPEN_GAP, Layout, PlanPose};
-use crate::motion::{FAST, SLOW, Waypoint};
-use crate::ops::{APPROACH, RELEASE_DROP, TRAVEL_Z, tool};
+use crate::moves::{APPROACH, Cmd, FAST, Micro, RELEASE_DROP, SLOW, TRAVEL_Z, Waypoint};
+use crate::ops::JAW_CLEARANCE;
 use crate::physics::Part;
 use crate::report::WeldRecord;
-use crate::tracks::{Cmd, Micro};
+use crate::trace::EventKind;
 use nalgebra::{Point3, Vector3};
 use rapier3d::prelude::*;
 use stdlib::Handle;
@@ -30,11 +31,7 @@ const REST_SPIN: f64 = 0.02;
 const WHERE_SAID: f64 = 5.0;
 
 impl Cell {
-    pub(crate) fn expand(
-        &mut self,
-        cmd: &Cmd,
-        track: Option<Handle>,
-    ) -> Result<Vec<Micro>, String> {
+    pub(crate) fn expand(&mut self, cmd: &Cmd, track: Option<Handle>) -> Result<Vec<Micro>, Cause> {
         match *cmd {
             Cmd::Pick {
                 robot,
@@ -102,7 +99,7 @@ impl Cell {
 
     /// A tube set at `target` must not overlap any other tube or any fixture (its own
     /// included, as it stands: an open clamp's jaws and rails leave its seat clear).
-    fn check_destination(&self, ti: usize, place: Handle, target: &PlanPose) -> Result<(), String> {
+    fn check_destination(&self, ti: usize, place: Handle, target: &PlanPose) -> Result<(), Cause> {
         let Some(c) = self.tubes[ti].collider else {
             return Ok(());
         };
@@ -137,13 +134,15 @@ impl Cell {
                 rapier3d::parry::query::contact(&pose, col.shape(), &other, oc.shape(), 0.0)
                 && f64::from(c.dist) < -INTERFERENCE_FLOOR
             {
-                return Err(format!(
-                    "interference: tube `{}` set in {} would overlap tube `{}` by {:.2} mm",
-                    self.tubes[ti].geom.name,
-                    self.place_name(place),
-                    t.geom.name,
-                    -f64::from(c.dist)
-                ));
+                return Err(Cause::Interference {
+                    tube: self.tubes[ti].geom.name.clone(),
+                    place: self.place_name(place),
+                    with: Box::new(PartName::Tube {
+                        name: t.geom.name.clone(),
+                        held_by: None,
+                    }),
+                    overlap_mm: -f64::from(c.dist),
+                });
             }
         }
         let in_fastener = |k: usize| {
@@ -161,13 +160,12 @@ impl Cell {
             Part::Link(..) | Part::Finger(..) => true,
         });
         if let Some((d, part)) = hit {
-            return Err(format!(
-                "interference: tube `{}` set in {} would overlap {} by {:.2} mm",
-                self.tubes[ti].geom.name,
-                self.place_name(place),
-                self.name_of_part(part),
-                -d
-            ));
+            return Err(Cause::Interference {
+                tube: self.tubes[ti].geom.name.clone(),
+                place: self.place_name(place),
+                with: Box::new(self.name_of_part(part)),
+                overlap_mm: -d,
+            });
         }
         Ok(())
     }
@@ -178,7 +176,7 @@ impl Cell {
         from: Handle,
         to: Handle,
         object: Handle,
-    ) -> Result<Vec<Micro>, String> {
+    ) -> Result<Vec<Micro>, Cause> {
         let arm = self.arm_of(robot)?;
         let ti = self.tube_of(object)?;
         let (src_tube, dst_tube) = (self.believed_pose(ti, from)?, self.believed_pose(ti, to)?);
@@ -187,9 +185,11 @@ impl Cell {
         if let Some(p) = self.tube_pose(ti) {
             let off = (p.translation.vector - plan_iso(&src_tube).translation.vector).norm();
             if off > WHERE_SAID {
-                return Err(format!(
-                    "tube `{name}` is not where the program says: it lies {off:.1} mm from its place in {from_name}"
-                ));
+                return Err(Cause::NotWhereSaid {
+                    tube: name,
+                    place: from_name,
+                    off_mm: off,
+                });
             }
         }
         self.check_destination(ti, to, &dst_tube)?;
@@ -199,21 +199,21 @@ impl Cell {
         let src_travel = Cell::travel(&src);
         let lift = Cell::above(&src, APPROACH.min(src_travel.at.z - src.centre[2]));
         let path = [
-            (Cell::travel(&src), from_name.as_str()),
-            (Cell::above(&src, 0.0), from_name.as_str()),
-            (lift, from_name.as_str()),
-            (src_travel, from_name.as_str()),
-            (Cell::travel(&dst), to_name.as_str()),
-            (Cell::above(&dst, 20.0), to_name.as_str()),
-            (Cell::above(&dst, RELEASE_DROP), to_name.as_str()),
+            (Cell::travel(&src), &from_name),
+            (Cell::above(&src, 0.0), &from_name),
+            (lift, &from_name),
+            (src_travel, &from_name),
+            (Cell::travel(&dst), &to_name),
+            (Cell::above(&dst, 20.0), &to_name),
+            (Cell::above(&dst, RELEASE_DROP), &to_name),
         ];
         self.check_path(arm, &path)?;
         let mut m = self.grasp_micros(arm, ti, &src, &from_name);
-        m.push(tool(arm, lift, SLOW, &from_name));
-        m.push(tool(arm, src_travel, SLOW, &from_name));
-        m.push(tool(arm, Cell::travel(&dst), FAST, &to_name));
-        m.push(tool(arm, Cell::above(&dst, 20.0), SLOW, &to_name));
-        m.push(tool(
+        m.push(Micro::tool(arm, lift, SLOW, &from_name));
+        m.push(Micro::tool(arm, src_travel, SLOW, &from_name));
+        m.push(Micro::tool(arm, Cell::travel(&dst), FAST, &to_name));
+        m.push(Micro::tool(arm, Cell::above(&dst, 20.0), SLOW, &to_name));
+        m.push(Micro::tool(
             arm,
             Cell::above(&dst, RELEASE_DROP),
             SLOW / 3.0,
@@ -224,9 +224,9 @@ impl Cell {
         m.push(Micro::CheckSeated {
             tube: ti,
             place: to,
-            name: to_name.clone(),
+            name: to_name,
         });
-        m.extend(Cell::retreat_micros(arm));
+        m.extend(Micro::retreat(arm));
         Ok(m)
     }
 
@@ -239,12 +239,7 @@ impl Cell {
         })
     }
 
-    fn expand_clamp(
-        &mut self,
-        robot: Handle,
-        f: Handle,
-        close: bool,
-    ) -> Result<Vec<Micro>, String> {
+    fn expand_clamp(&mut self, robot: Handle, f: Handle, close: bool) -> Result<Vec<Micro>, Cause> {
         let arm = self.arm_of(robot)?;
         let ci = self.clamp_of(f)?;
         let g = &self.clamps[ci].geom;
@@ -253,7 +248,7 @@ impl Cell {
             yaw: g.angle_deg.to_radians(),
         };
         let place = self.place_name(f);
-        self.check_reach(arm, at, &place, None)?;
+        self.check_reach(arm, at, &place)?;
         let size = self.clamps[ci].size;
         if !close {
             return Ok(vec![
@@ -276,9 +271,7 @@ impl Cell {
                 d.norm() < 40.0
             })
         });
-        let gap = inside.map_or(size - 4.0, |i| {
-            self.tubes[i].geom.radius + crate::ops::JAW_CLEARANCE
-        });
+        let gap = inside.map_or(size - 4.0, |i| self.tubes[i].geom.radius + JAW_CLEARANCE);
         Ok(vec![
             Micro::Jaws { clamp: ci, gap },
             Micro::Wait { seconds: 0.05 },
@@ -290,63 +283,71 @@ impl Cell {
     }
 
     /// A tube to be welded must lie in a closed clamp and be at rest.
-    fn ready_to_weld(&self, ti: usize) -> Result<(), String> {
-        let name = &self.tubes[ti].geom.name;
+    fn ready_to_weld(&self, ti: usize) -> Result<(), Cause> {
+        let tube = || self.tubes[ti].geom.name.clone();
         if self.clamp_holding(ti).is_none() && self.weld_group(ti).len() == 1 {
-            return Err(format!(
-                "cannot weld: tube `{name}` is not held by a closed clamp"
-            ));
+            return Err(Cause::NotClamped { tube: tube() });
         }
         if let Some(b) = self.tube_body(ti) {
             let body = &self.phys.world.bodies[b];
             let (v, w) = (body.linvel().length(), body.angvel().length());
             if f64::from(v) > REST_SPEED || f64::from(w) > REST_SPIN {
-                return Err(format!(
-                    "cannot weld: tube `{name}` is moving ({v:.1} mm/s)"
-                ));
+                return Err(Cause::Moving {
+                    tube: tube(),
+                    speed_mm_s: f64::from(v),
+                });
             }
         }
         Ok(())
     }
 
     /// The two tubes' gap, refused when they overlap or do not touch.
-    fn weld_gap(&self, ia: usize, ib: usize) -> Result<(f64, Vector3<f64>), String> {
-        let (na, nb) = (&self.tubes[ia].geom.name, &self.tubes[ib].geom.name);
+    fn weld_gap(&self, ia: usize, ib: usize) -> Result<(f64, Vector3<f64>), Cause> {
+        let (a, b) = self.pair_names(ia, ib);
         let Some((gap, point)) = self.tube_gap(ia, ib) else {
-            return Err(format!(
-                "cannot weld `{na}` to `{nb}`: one of them is not in the cell"
-            ));
+            return Err(Cause::WeldMissing { a, b });
         };
         if gap < -SETTLED_OVERLAP {
-            return Err(format!(
-                "interference: `{na}` and `{nb}` overlap by {:.2} mm at the joint",
-                -gap
-            ));
+            return Err(Cause::WeldOverlap {
+                a,
+                b,
+                overlap_mm: -gap,
+            });
         }
         if gap > self.config.weld_gap {
-            return Err(format!(
-                "cannot weld `{na}` to `{nb}`: they do not touch (gap {gap:.2} mm, tolerance {:.1} mm)",
-                self.config.weld_gap
-            ));
+            return Err(Cause::WeldApart {
+                a,
+                b,
+                gap_mm: gap,
+                tolerance_mm: self.config.weld_gap,
+            });
         }
         Ok((gap, point))
     }
 
-    fn expand_weld(&mut self, robot: Handle, a: Handle, b: Handle) -> Result<Vec<Micro>, String> {
+    fn pair_names(&self, ia: usize, ib: usize) -> (String, String) {
+        (
+            self.tubes[ia].geom.name.clone(),
+            self.tubes[ib].geom.name.clone(),
+        )
+    }
+
+    fn expand_weld(&mut self, robot: Handle, a: Handle, b: Handle) -> Result<Vec<Micro>, Cause> {
         let arm = self.arm_of(robot)?;
         let (ia, ib) = (self.tube_of(a)?, self.tube_of(b)?);
+        let missing = || {
+            let (a, b) = self.pair_names(ia, ib);
+            Cause::WeldMissing { a, b }
+        };
         if self.tube_pose(ia).is_none() || self.tube_pose(ib).is_none() {
-            return Err(format!(
-                "cannot weld `{}` to `{}`: one of them is not in the cell",
-                self.tubes[ia].geom.name, self.tubes[ib].geom.name
-            ));
+            return Err(missing());
         }
         self.ready_to_weld(ia)?;
         self.ready_to_weld(ib)?;
         let (_, point) = self.weld_gap(ia, ib)?;
         let (sa, sb) = (
-            self.segment(ia).ok_or("tube gone")?,
-            self.segment(ib).ok_or("tube gone")?,
+            self.segment(ia).ok_or_else(missing)?,
+            self.segment(ib).ok_or_else(missing)?,
         );
         let yaw = {
             let d = sa.dir();
@@ -356,29 +357,27 @@ impl Cell {
             centre: [point.x, point.y, point.z + sa.radius.max(sb.radius) + 25.0],
             yaw,
         };
-        let place = format!(
-            "the joint of `{}` and `{}`",
-            self.tubes[ia].geom.name, self.tubes[ib].geom.name
-        );
+        let (a, b) = self.pair_names(ia, ib);
+        let place = Place::Joint { a, b };
         self.check_path(
             arm,
             &[
-                (Cell::travel(&spot), place.as_str()),
-                (Cell::above(&spot, 0.0), place.as_str()),
+                (Cell::travel(&spot), &place),
+                (Cell::above(&spot, 0.0), &place),
             ],
         )?;
         Ok(vec![
             Micro::Fingers { arm, gap: 6.0 },
-            tool(arm, Cell::travel(&spot), FAST, &place),
-            tool(arm, Cell::above(&spot, 0.0), SLOW, &place),
+            Micro::tool(arm, Cell::travel(&spot), FAST, &place),
+            Micro::tool(arm, Cell::above(&spot, 0.0), SLOW, &place),
             Micro::Wait { seconds: 0.25 },
             Micro::Weld { arm, a: ia, b: ib },
-            tool(arm, Cell::travel(&spot), SLOW, &place),
+            Micro::tool(arm, Cell::travel(&spot), SLOW, &place),
         ])
     }
 
     /// The weld itself, on the tubes as they lie at that moment.
-    pub(crate) fn weld_now(&mut self, _arm: usize, ia: usize, ib: usize) -> Result<(), String> {
+    pub(crate) fn weld_now(&mut self, _arm: usize, ia: usize, ib: usize) -> Result<(), Cause> {
         self.ready_to_weld(ia)?;
         self.ready_to_weld(ib)?;
         let (gap, point) = self.weld_gap(ia, ib)?;
@@ -394,7 +393,10 @@ impl Cell {
             gap,
             step: self.step,
         });
-        self.event(format!("welded `{na}` to `{nb}` (gap {gap:.2} mm)"));
+        self.event(
+            EventKind::Weld,
+            format!("welded `{na}` to `{nb}` (gap {gap:.2} mm)"),
+        );
         Ok(())
     }
 
@@ -404,23 +406,23 @@ impl Cell {
         dx: f64,
         dy: f64,
         robot: Option<Handle>,
-    ) -> Result<Vec<Micro>, String> {
+    ) -> Result<Vec<Micro>, Cause> {
         let ti = self.tube_of(object)?;
         let name = self.tubes[ti].geom.name.clone();
         let Some(pose) = self.tube_pose(ti) else {
-            return Err(format!("tube `{name}` is not in the cell"));
+            return Err(Cause::TubeMissing { tube: name });
         };
         if let Some(ci) = self.clamp_holding(ti) {
-            return Err(format!(
-                "`{name}` is clamped in closed fastener `{}` and cannot be shifted",
-                self.clamps[ci].geom.name
-            ));
+            return Err(Cause::ShiftClamped {
+                tube: name,
+                fastener: self.clamps[ci].geom.name.clone(),
+            });
         }
         if let Some(&other) = self.weld_group(ti).iter().find(|&&k| k != ti) {
-            return Err(format!(
-                "`{name}` is welded to `{}` and cannot be shifted alone",
-                self.tubes[other].geom.name
-            ));
+            return Err(Cause::ShiftWelded {
+                tube: name,
+                welded_to: self.tubes[other].geom.name.clone(),
+            });
         }
         let here = PlanPose {
             centre: pose.translation.vector.into(),
@@ -432,14 +434,14 @@ impl Cell {
         let mut there = here;
         there.centre[0] += dx;
         there.centre[1] += dy;
-        let place = format!("tube `{name}`");
+        let place = Place::Tube { name };
         let fits = |a: usize| {
             self.check_path(
                 a,
                 &[
-                    (Cell::travel(&here), place.as_str()),
-                    (Cell::above(&here, 0.0), place.as_str()),
-                    (Cell::above(&there, 0.0), place.as_str()),
+                    (Cell::travel(&here), &place),
+                    (Cell::above(&here, 0.0), &place),
+                    (Cell::above(&there, 0.0), &place),
                 ],
             )
         };
@@ -450,14 +452,19 @@ impl Cell {
             }
             None => (0..self.arms.len())
                 .find(|&a| fits(a).is_ok())
-                .ok_or_else(|| {
-                    format!("unreachable: no arm reaches {place} and its offset position")
+                .ok_or_else(|| Cause::NoArmReaches {
+                    place: place.clone(),
                 })?,
         };
         let mut m = self.grasp_micros(arm, ti, &here, &place);
-        m.push(tool(arm, Cell::above(&there, 0.0), SLOW / 3.0, &place));
+        m.push(Micro::tool(
+            arm,
+            Cell::above(&there, 0.0),
+            SLOW / 3.0,
+            &place,
+        ));
         m.extend(self.release_micros(arm, ti));
-        m.extend(Cell::retreat_micros(arm));
+        m.extend(Micro::retreat(arm));
         Ok(m)
     }
 }

@@ -2,10 +2,11 @@
 //! errors against the fixtures, then the hold check (clamps open, settle, lift each welded
 //! assembly by one tube and see that all of it rises), and the `Report`.
 
+use crate::cause::{Cause, Place};
 use crate::cell::{Cell, FINGER_OPEN_GAP};
 use crate::judge;
 use crate::layout::{JAW_OPEN_GAP, Layout, PlanPose};
-use crate::motion::{SLOW, Waypoint};
+use crate::moves::{FAST, SLOW, TRAVEL_Z, Waypoint};
 use crate::report::{
     Failure, FinalPose, GoalCheck, HoldCheck, JointFound, JointKind, PlaceCheck, Report, Sketch,
     Verdict,
@@ -32,22 +33,6 @@ fn axis_angle(a: &Isometry3<f64>, b: &Isometry3<f64>) -> f64 {
 
 /// The tubes lifted and how far each rose, and the notes of assemblies not lifted.
 type Lifted = (Vec<(String, f64)>, Vec<String>);
-
-/// What an injected fault did, in words.
-fn fault_cause(f: &crate::config::Fault) -> String {
-    use crate::config::Fault;
-    match f {
-        Fault::Slip(t) => format!("the grip on `{t}` was made to give way"),
-        Fault::Missing(t) => format!("tube `{t}` was taken out of the cell"),
-        Fault::Moved {
-            fastener,
-            along,
-            across,
-        } => format!(
-            "fastener `{fastener}` was displaced {along} mm along its axis and {across} mm across it"
-        ),
-    }
-}
 
 impl Cell {
     fn welded(&self, a: &str, b: &str) -> bool {
@@ -230,7 +215,7 @@ impl Cell {
         self.tube_index(h)
     }
 
-    fn open_all_clamps(&mut self) -> Result<(), String> {
+    fn open_all_clamps(&mut self) -> Result<(), Cause> {
         let n = ((JAW_OPEN_GAP + 4.0) / 60.0 / self.config.dt).ceil() as u64;
         let starts: Vec<f64> = self.clamps.iter().map(|c| c.gap).collect();
         for i in 1..=n {
@@ -270,7 +255,7 @@ impl Cell {
                 if !self.fingers_clear(m, &tool, g.radius + FINGER_OPEN_GAP) {
                     continue;
                 }
-                let place = "the lift test";
+                let place = &Place::LiftTest;
                 let wp = |z: f64| Waypoint {
                     at: Point3::new(c.x, c.y, z),
                     yaw: here.yaw,
@@ -279,7 +264,7 @@ impl Cell {
                     self.check_path(
                         a,
                         &[
-                            (wp(crate::ops::TRAVEL_Z), place),
+                            (wp(TRAVEL_Z), place),
                             (wp(c.z), place),
                             (wp(c.z + LIFT_MM), place),
                         ],
@@ -294,7 +279,7 @@ impl Cell {
     }
 
     /// Move every arm but `arm` back to its home pose (up and out of the way of the lift).
-    fn park_others(&mut self, arm: usize) -> Result<(), String> {
+    fn park_others(&mut self, arm: usize) -> Result<(), Cause> {
         let centre = {
             let (lo, hi) = self.layout.table_extent();
             [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0]
@@ -323,10 +308,10 @@ impl Cell {
             let park = Point3::new(base[0] + r * az.cos(), base[1] + r * az.sin(), 200.0);
             let p = self.tool_pose(a).translation.vector;
             let up = Waypoint {
-                at: Point3::new(p.x, p.y, crate::ops::TRAVEL_Z.max(p.z)),
+                at: Point3::new(p.x, p.y, TRAVEL_Z.max(p.z)),
                 yaw: self.arms[a].yaw,
             };
-            self.move_tool(a, up, SLOW, "its parking place")?;
+            self.move_tool(a, up, SLOW, &Place::Parking)?;
             // Swing there along an arc at the parking radius (a chord would fold the arm).
             let az0 = (p.y - base[1]).atan2(p.x - base[0]);
             let az1 = (park.y - base[1]).atan2(park.x - base[0]);
@@ -344,7 +329,7 @@ impl Cell {
                     at: Point3::new(base[0] + r * az.cos(), base[1] + r * az.sin(), park.z),
                     yaw: self.arms[a].yaw,
                 };
-                self.move_tool(a, wp, crate::motion::FAST, "its parking place")?;
+                self.move_tool(a, wp, FAST, &Place::Parking)?;
             }
         }
         Ok(())
@@ -352,7 +337,7 @@ impl Cell {
 
     /// Lift each welded assembly by a free grasp on one of its tubes; every tube of it must
     /// rise with it. An assembly with no free grasp is not lifted: a note, not a failure.
-    fn lift_test(&mut self) -> Result<Lifted, String> {
+    fn lift_test(&mut self) -> Result<Lifted, Cause> {
         let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
         for i in 0..self.tubes.len() {
             let g = self.weld_group(i);
@@ -377,7 +362,7 @@ impl Cell {
             self.park_others(arm)?;
             let c = Vector3::from(here.centre);
             let name = self.tubes[first].geom.name.clone();
-            let place = format!("tube `{name}` for the lift test");
+            let place = Place::LiftTube { name: name.clone() };
             let before: Vec<f64> = members
                 .iter()
                 .map(|&m| self.tube_pose(m).map_or(0.0, |p| p.translation.vector.z))
@@ -394,10 +379,12 @@ impl Cell {
                 let rose = z - before[k];
                 lifted.push((self.tubes[m].geom.name.clone(), rose));
                 if (rose - LIFT_MM).abs() > 2.0 {
-                    return Err(format!(
-                        "lifting `{name}` raised `{}` by {rose:.1} mm, not {LIFT_MM} mm: the assembly came apart",
-                        self.tubes[m].geom.name
-                    ));
+                    return Err(Cause::CameApart {
+                        lifted: name,
+                        tube: self.tubes[m].geom.name.clone(),
+                        rose_mm: rose,
+                        expected_mm: LIFT_MM,
+                    });
                 }
             }
             self.move_tool(
@@ -419,16 +406,16 @@ impl Cell {
         arm: usize,
         ti: usize,
         here: &PlanPose,
-        place: &str,
-    ) -> Result<(), String> {
+        place: &Place,
+    ) -> Result<(), Cause> {
         let r = self.tubes[ti].geom.radius;
         self.arms[arm].target_tube = Some(ti);
         self.move_fingers(arm, r + FINGER_OPEN_GAP)?;
         let above = Waypoint {
-            at: Point3::new(here.centre[0], here.centre[1], crate::ops::TRAVEL_Z),
+            at: Point3::new(here.centre[0], here.centre[1], TRAVEL_Z),
             yaw: here.yaw,
         };
-        self.move_tool(arm, above, crate::motion::FAST, place)?;
+        self.move_tool(arm, above, FAST, place)?;
         let at = Waypoint {
             at: Point3::from(here.centre),
             yaw: here.yaw,
@@ -439,7 +426,7 @@ impl Cell {
         self.attach(arm, ti, place)
     }
 
-    fn lift_release(&mut self, arm: usize, ti: usize) -> Result<(), String> {
+    fn lift_release(&mut self, arm: usize, ti: usize) -> Result<(), Cause> {
         if let Some(g) = self.arms[arm].grasp.take()
             && let Some(j) = g.joint
         {
@@ -449,15 +436,16 @@ impl Cell {
         self.move_fingers(arm, r + FINGER_OPEN_GAP)?;
         let p = self.tool_pose(arm).translation.vector;
         let up = Waypoint {
-            at: Point3::new(p.x, p.y, crate::ops::TRAVEL_Z),
+            at: Point3::new(p.x, p.y, TRAVEL_Z),
             yaw: self.arms[arm].yaw,
         };
-        self.move_tool(arm, up, SLOW, "its retreat")?;
+        self.move_tool(arm, up, SLOW, &Place::Retreat)?;
         self.arms[arm].target_tube = None;
         Ok(())
     }
 
-    fn hold_check(&mut self) -> Result<HoldCheck, (HoldCheck, String)> {
+    /// The hold check, and the cause when it failed.
+    fn hold_check(&mut self) -> (HoldCheck, Option<Cause>) {
         let before: Vec<Option<Isometry3<f64>>> =
             (0..self.tubes.len()).map(|i| self.tube_pose(i)).collect();
         let mut check = HoldCheck {
@@ -469,7 +457,7 @@ impl Cell {
             note: String::new(),
         };
         if let Err(e) = self.open_all_clamps().and_then(|_| self.wait(SETTLE_S)) {
-            return Err((check, e));
+            return (check, Some(e));
         }
         for (i, b) in before.iter().enumerate() {
             let (Some(b), Some(a)) = (b, self.tube_pose(i)) else {
@@ -483,21 +471,21 @@ impl Cell {
         if check.max_drift_mm > self.config.pose_tol_mm
             || check.max_drift_deg > self.config.pose_tol_deg
         {
-            let note = format!(
-                "with the clamps open the tubes moved {:.2} mm / {:.2}°",
-                check.max_drift_mm, check.max_drift_deg
-            );
-            return Err((check, note));
+            let drift = Cause::Drift {
+                mm: check.max_drift_mm,
+                deg: check.max_drift_deg,
+            };
+            return (check, Some(drift));
         }
         match self.lift_test() {
             Ok((l, notes)) => {
                 check.lifted = l;
                 check.note = notes.join("; ");
             }
-            Err(e) => return Err((check, e)),
+            Err(e) => return (check, Some(e)),
         }
         check.held = true;
-        Ok(check)
+        (check, None)
     }
 
     fn sketch(&self) -> Sketch {
@@ -544,27 +532,19 @@ impl Cell {
         let places = self.place_checks(&final_poses);
         let mut hold = None;
         if self.failure.is_none() && !self.poisoned && !self.welds.is_empty() {
-            match self.hold_check() {
-                Ok(h) => hold = Some(h),
-                Err((mut h, reason)) => {
-                    h.note = reason.clone();
-                    hold = Some(h);
-                    self.failure = Some(Failure {
-                        step: None,
-                        command: "hold check".into(),
-                        time: self.time,
-                        reason,
-                        robot: None,
-                    });
-                }
+            let (mut h, failed) = self.hold_check();
+            if let Some(cause) = failed {
+                h.note = cause.to_string();
+                self.failure = Some(Failure::new(None, "hold check", self.time, cause, None));
             }
+            hold = Some(h);
         }
         self.record_trace();
-        if let Some(f) = &mut self.failure
-            && !self.config.faults.is_empty()
-        {
-            let causes: Vec<String> = self.config.faults.iter().map(fault_cause).collect();
-            f.reason = format!("{} [injected fault: {}]", f.reason, causes.join("; "));
+        if !self.config.faults.is_empty() {
+            self.failure = self
+                .failure
+                .take()
+                .map(|f| f.with_injected(&self.config.faults));
         }
         let poses_ok = final_poses
             .iter()

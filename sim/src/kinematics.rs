@@ -77,35 +77,106 @@ impl Default for JointLimits {
     }
 }
 
+/// A joint that would leave its range, how far it would go and the range, degrees.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "joint", rename_all = "snake_case")]
+pub enum LimitBreach {
+    /// A1: the base yaw from home, beyond ±`limit_deg`.
+    Base {
+        /// The yaw from home it would need.
+        deg: f64,
+        /// The limit either side.
+        limit_deg: f64,
+    },
+    /// A2: the shoulder elevation, outside `min_deg..max_deg`.
+    Shoulder {
+        /// The elevation it would need.
+        deg: f64,
+        /// The lowest elevation.
+        min_deg: f64,
+        /// The highest elevation.
+        max_deg: f64,
+    },
+    /// A3: the elbow bend, outside `min_deg..max_deg`.
+    Elbow {
+        /// The bend it would need.
+        deg: f64,
+        /// The least bend.
+        min_deg: f64,
+        /// The most bend.
+        max_deg: f64,
+    },
+    /// A5: the wrist pitch, beyond ±`limit_deg`.
+    Wrist {
+        /// The pitch it would need.
+        deg: f64,
+        /// The limit either way.
+        limit_deg: f64,
+    },
+}
+
+impl std::fmt::Display for LimitBreach {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            LimitBreach::Base { deg, limit_deg } => write!(
+                f,
+                "its base would turn {deg:.0}° from home, beyond ±{limit_deg:.0}° (A1)"
+            ),
+            LimitBreach::Shoulder {
+                deg,
+                min_deg,
+                max_deg,
+            } => write!(
+                f,
+                "its shoulder would stand at {deg:.0}°, outside {min_deg:.0}°..{max_deg:.0}° (A2)"
+            ),
+            LimitBreach::Elbow {
+                deg,
+                min_deg,
+                max_deg,
+            } => write!(
+                f,
+                "its elbow would bend {deg:.0}°, outside {min_deg:.0}°..{max_deg:.0}° (A3)"
+            ),
+            LimitBreach::Wrist { deg, limit_deg } => write!(
+                f,
+                "its wrist would pitch {deg:.0}°, beyond ±{limit_deg:.0}° (A5)"
+            ),
+        }
+    }
+}
+
 impl JointLimits {
     /// Which joint leaves its range in `q` (base yaw measured from `home_yaw`), if any.
-    pub fn check(&self, q: &Joints, home_yaw: f64) -> Result<(), String> {
+    pub fn check(&self, q: &Joints, home_yaw: f64) -> Result<(), LimitBreach> {
         let deg = |a: f64| a.to_degrees();
         let yaw = deg(wrap(q[0] - home_yaw));
         if yaw.abs() > self.yaw_deg {
-            return Err(format!(
-                "its base would turn {yaw:.0}° from home, beyond ±{:.0}° (A1)",
-                self.yaw_deg
-            ));
+            return Err(LimitBreach::Base {
+                deg: yaw,
+                limit_deg: self.yaw_deg,
+            });
         }
         let (s, e, w) = (deg(q[1]), deg(q[2]), deg(q[4]));
         if s < self.shoulder_deg.0 || s > self.shoulder_deg.1 {
-            return Err(format!(
-                "its shoulder would stand at {s:.0}°, outside {:.0}°..{:.0}° (A2)",
-                self.shoulder_deg.0, self.shoulder_deg.1
-            ));
+            return Err(LimitBreach::Shoulder {
+                deg: s,
+                min_deg: self.shoulder_deg.0,
+                max_deg: self.shoulder_deg.1,
+            });
         }
         if e < self.elbow_deg.0 || e > self.elbow_deg.1 {
-            return Err(format!(
-                "its elbow would bend {e:.0}°, outside {:.0}°..{:.0}° (A3)",
-                self.elbow_deg.0, self.elbow_deg.1
-            ));
+            return Err(LimitBreach::Elbow {
+                deg: e,
+                min_deg: self.elbow_deg.0,
+                max_deg: self.elbow_deg.1,
+            });
         }
         if w.abs() > self.wrist_deg {
-            return Err(format!(
-                "its wrist would pitch {w:.0}°, beyond ±{:.0}° (A5)",
-                self.wrist_deg
-            ));
+            return Err(LimitBreach::Wrist {
+                deg: w,
+                limit_deg: self.wrist_deg,
+            });
         }
         Ok(())
     }

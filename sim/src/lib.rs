@@ -4,6 +4,7 @@
 
 #![warn(missing_docs)]
 
+pub mod cause;
 pub mod cell;
 mod commands;
 pub mod config;
@@ -14,6 +15,7 @@ pub mod judge;
 pub mod kinematics;
 pub mod layout;
 pub mod motion;
+mod moves;
 pub mod observe;
 mod ops;
 pub mod physics;
@@ -26,6 +28,7 @@ mod svg;
 pub mod trace;
 mod tracks;
 
+pub use cause::{Cause, PartName, Place};
 pub use cell::Cell;
 pub use config::{Fault, SimConfig};
 pub use demo::run_calls;

@@ -1,107 +1,74 @@
-//! Time in the cell: one physics tick (pose the kinematic bodies, step, watch), the watchdog that
-//! turns contacts into failures, and the motions built on ticks: tool moves along straight lines
-//! with IK at every tick, finger and jaw travel, waiting. Every loop is bounded by `max_steps`.
+//! Time in the cell: one physics tick (pose the kinematic bodies, step, watch), the watchdog
+//! that turns contacts and slips into failures (`Cause`), the reach, IK and joint-limit checks
+//! of tool poses and paths, the slip fault, and the run's events. It does not queue or drive
+//! motions: `tracks` does, one tick at a time.
 
+use crate::cause::{ArmLink, Cause, PartName, Place};
 use crate::cell::{Cell, FINGER_OPEN_GAP};
 use crate::kinematics::{self, IkFailure};
 use crate::physics::{Part, from_pose};
-use crate::tracks::{Goal, Micro};
+use crate::trace::EventKind;
 use nalgebra::{Point3, Vector3};
-use std::f64::consts::PI;
 
-/// Straight moves in free space, mm/s.
-pub const FAST: f64 = 600.0;
-/// Straight moves near parts, mm/s.
-pub const SLOW: f64 = 150.0;
-/// Tool turning speed, rad/s.
-pub const TURN: f64 = 3.0;
+pub use crate::moves::{FAST, SLOW, TURN, Waypoint, nearest_half_turn};
+
 /// A held tube farther than this from where the grip holds it has slipped, mm.
 const SLIP_LIMIT: f64 = 2.0;
 
-/// A tool target: the tool centre point and the tool's yaw on the table plan.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Waypoint {
-    /// Tool centre point, mm, world frame.
-    pub at: Point3<f64>,
-    /// Tool yaw on the table plan (the tool's x axis), radians.
-    pub yaw: f64,
-}
-
-/// The yaw equal to `yaw` modulo half a turn that lies nearest `near` (grippers are symmetric).
-pub fn nearest_half_turn(yaw: f64, near: f64) -> f64 {
-    let mut d = (yaw - near) % PI;
-    if d > PI / 2.0 {
-        d -= PI;
-    }
-    if d < -PI / 2.0 {
-        d += PI;
-    }
-    near + d
-}
-
 impl Cell {
-    pub(crate) fn name_of_part(&self, p: Part) -> String {
-        let n = |h: stdlib::Handle| self.spec.name(h).to_string();
+    /// A part of the cell by the names of its objects (`?` for an index out of range).
+    pub(crate) fn name_of_part(&self, p: Part) -> PartName {
+        let q = || "?".to_string();
+        let arm = |r: u32| {
+            self.arms
+                .get(r as usize)
+                .map_or_else(q, |a| self.spec.name(a.geom.handle).to_string())
+        };
+        let fastener = |i: u32| {
+            self.clamps
+                .get(i as usize)
+                .map_or_else(q, |c| c.geom.name.clone())
+        };
         match p {
-            Part::Table => "the table".into(),
-            Part::Tray(i) => format!(
-                "container `{}`",
-                self.layout
+            Part::Table => PartName::Table,
+            Part::Tray(i) => PartName::Container {
+                name: self
+                    .layout
                     .containers
                     .get(i as usize)
-                    .map_or("?".into(), |c| c.name.clone())
-            ),
-            Part::Pad(i) => format!(
-                "the cradle of `{}`",
-                self.clamps
+                    .map_or_else(q, |c| c.name.clone()),
+            },
+            Part::Pad(i) => PartName::Cradle {
+                fastener: fastener(i),
+            },
+            Part::Jaw(i) => PartName::Jaw {
+                fastener: fastener(i),
+            },
+            Part::Tube(i) => PartName::Tube {
+                name: self
+                    .tubes
                     .get(i as usize)
-                    .map_or("?".into(), |c| c.geom.name.clone())
-            ),
-            Part::Jaw(i) => format!(
-                "a jaw of `{}`",
-                self.clamps
-                    .get(i as usize)
-                    .map_or("?".into(), |c| c.geom.name.clone())
-            ),
-            Part::Tube(i) => {
-                let holder = self
+                    .map_or_else(q, |t| t.geom.name.clone()),
+                held_by: self
                     .arms
                     .iter()
                     .find(|a| a.grasp.as_ref().is_some_and(|g| g.tube == i as usize))
-                    .map(|a| format!(" (held by `{}`)", a.geom.name))
-                    .unwrap_or_default();
-                format!(
-                    "tube `{}`{holder}",
-                    self.tubes
-                        .get(i as usize)
-                        .map_or("?".into(), |t| t.geom.name.clone())
-                )
-            }
-            Part::Link(r, l) => {
-                let link = ["turret", "upper arm", "forearm", "wrist", "tool"][l.min(4) as usize];
-                format!(
-                    "the {link} of `{}`",
-                    self.arms
-                        .get(r as usize)
-                        .map_or("?".into(), |a| n(a.geom.handle))
-                )
-            }
-            Part::Finger(r, _) => format!(
-                "a finger of `{}`",
-                self.arms
-                    .get(r as usize)
-                    .map_or("?".into(), |a| n(a.geom.handle))
-            ),
+                    .map(|a| a.geom.name.clone()),
+            },
+            Part::Link(r, l) => PartName::Link {
+                arm: arm(r),
+                link: ArmLink::of_index(l),
+            },
+            Part::Finger(r, _) => PartName::Finger { arm: arm(r) },
         }
     }
 
     /// Advance the world one time step and check it.
-    pub fn tick(&mut self) -> Result<(), String> {
+    pub fn tick(&mut self) -> Result<(), Cause> {
         if self.steps >= self.config.max_steps {
-            return Err(format!(
-                "the run exceeded its bound of {} physics steps",
-                self.config.max_steps
-            ));
+            return Err(Cause::StepBound {
+                max_steps: self.config.max_steps,
+            });
         }
         self.pose_kinematics(false);
         self.phys.step();
@@ -130,7 +97,7 @@ impl Cell {
     }
 
     /// The watchdog: penetration, arm collisions, fingers knocking parts, held tubes slipping.
-    fn watch(&mut self) -> Result<(), String> {
+    fn watch(&mut self) -> Result<(), Cause> {
         for t in self.phys.touches(0.3, self.config.max_penetration) {
             let arm_part = |p: Part| matches!(p, Part::Link(..) | Part::Finger(..));
             if arm_part(t.a) && arm_part(t.b) {
@@ -140,45 +107,41 @@ impl Cell {
                 }
             }
             if t.dist < -self.config.max_penetration {
-                return Err(format!(
-                    "{} and {} interpenetrate by {:.1} mm (more than {:.1} mm)",
-                    self.name_of_part(t.a),
-                    self.name_of_part(t.b),
-                    -t.dist,
-                    self.config.max_penetration
-                ));
+                return Err(Cause::Interpenetration {
+                    a: self.name_of_part(t.a),
+                    b: self.name_of_part(t.b),
+                    depth_mm: -t.dist,
+                    limit_mm: self.config.max_penetration,
+                });
             }
             for (me, other) in [(t.a, t.b), (t.b, t.a)] {
                 match (me, other) {
                     (Part::Link(..) | Part::Finger(..), Part::Link(..) | Part::Finger(..)) => {}
                     (Part::Link(r, _), _) => {
                         self.blame = Some(r as usize);
-                        return Err(format!(
-                            "collision: {} hit {}",
-                            self.name_of_part(me),
-                            self.name_of_part(other)
-                        ));
+                        return Err(Cause::Collision {
+                            part: self.name_of_part(me),
+                            hit: self.name_of_part(other),
+                        });
                     }
                     (Part::Finger(r, _), Part::Tube(ti))
                         if self.arms[r as usize].target_tube != Some(ti as usize) =>
                     {
                         self.blame = Some(r as usize);
-                        return Err(format!(
-                            "collision: {} knocked {}",
-                            self.name_of_part(me),
-                            self.name_of_part(other)
-                        ));
+                        return Err(Cause::Knocked {
+                            finger: self.name_of_part(me),
+                            tube: self.name_of_part(other),
+                        });
                     }
                     (
                         Part::Finger(r, _),
                         Part::Table | Part::Tray(_) | Part::Pad(_) | Part::Jaw(_),
                     ) => {
                         self.blame = Some(r as usize);
-                        return Err(format!(
-                            "collision: {} hit {}",
-                            self.name_of_part(me),
-                            self.name_of_part(other)
-                        ));
+                        return Err(Cause::Collision {
+                            part: self.name_of_part(me),
+                            hit: self.name_of_part(other),
+                        });
                     }
                     _ => {}
                 }
@@ -197,7 +160,7 @@ impl Cell {
             if off > SLIP_LIMIT {
                 self.blame = Some(ai);
                 let me = Part::Tube(g.tube as u32);
-                let pushers: Vec<String> = self
+                let pushed_by: Vec<PartName> = self
                     .phys
                     .touches(0.3, 0.0)
                     .iter()
@@ -212,15 +175,12 @@ impl Cell {
                         (!matches!(other, Part::Finger(..))).then(|| self.name_of_part(other))
                     })
                     .collect();
-                let by = if pushers.is_empty() {
-                    String::new()
-                } else {
-                    format!(", pushed by {}", pushers.join(" and "))
-                };
-                return Err(format!(
-                    "tube `{}` slipped out of `{}`'s gripper ({off:.1} mm from its grip{by})",
-                    self.tubes[g.tube].geom.name, self.arms[ai].geom.name
-                ));
+                return Err(Cause::Slipped {
+                    tube: self.tubes[g.tube].geom.name.clone(),
+                    arm: self.arms[ai].geom.name.clone(),
+                    off_mm: off,
+                    pushed_by,
+                });
             }
         }
         Ok(())
@@ -228,7 +188,7 @@ impl Cell {
 
     /// Two arm parts touching: a failure unless they are adjacent links of one arm (the
     /// turret and upper arm, …, the tool and its fingers), which always touch at their joint.
-    fn arm_contact(&mut self, a: Part, b: Part) -> Option<String> {
+    fn arm_contact(&mut self, a: Part, b: Part) -> Option<Cause> {
         let slot = |p: Part| match p {
             Part::Link(r, l) => Some((r, l)),
             Part::Finger(r, _) => Some((r, 5)),
@@ -239,18 +199,11 @@ impl Cell {
             return None;
         }
         self.blame = Some(ra as usize);
+        let (part, hit) = (self.name_of_part(a), self.name_of_part(b));
         Some(if ra == rb {
-            format!(
-                "self-collision: {} hit {}",
-                self.name_of_part(a),
-                self.name_of_part(b)
-            )
+            Cause::SelfCollision { part, hit }
         } else {
-            format!(
-                "collision between two arms: {} hit {}",
-                self.name_of_part(a),
-                self.name_of_part(b)
-            )
+            Cause::ArmsCollide { part, hit }
         })
     }
 
@@ -260,33 +213,45 @@ impl Cell {
         arm: usize,
         at: Point3<f64>,
         r: &nalgebra::Rotation3<f64>,
-        place: &str,
-    ) -> Result<kinematics::Joints, String> {
+        place: &Place,
+    ) -> Result<kinematics::Joints, Cause> {
         let a = &self.arms[arm];
-        let q = kinematics::inverse(&a.dims, at, r, &a.joints)
-            .map_err(|e| ik_message(&a.geom.name, place, &e))?;
+        let (name, place) = (|| a.geom.name.clone(), || place.clone());
+        let q = kinematics::inverse(&a.dims, at, r, &a.joints).map_err(|e| match e {
+            IkFailure::TooFar { needed, available } => Cause::BeyondSpan {
+                arm: name(),
+                place: place(),
+                needed_mm: needed,
+                available_mm: available,
+            },
+            IkFailure::TooClose => Cause::TooClose {
+                arm: name(),
+                place: place(),
+            },
+        })?;
         a.limits
             .check(&q, a.home_yaw)
-            .map_err(|e| format!("joint limit: `{}` cannot reach {place}: {e}", a.geom.name))?;
+            .map_err(|breach| Cause::JointLimit {
+                arm: name(),
+                place: place(),
+                breach,
+            })?;
         Ok(q)
     }
 
     /// Check that the arm can stand at `wp`: the tool point itself within the declared reach
     /// (horizontally from the base axis), and the pose solvable within the joint limits.
-    pub fn check_reach(
-        &self,
-        arm: usize,
-        wp: Waypoint,
-        place: &str,
-        _declared: Option<[f64; 2]>,
-    ) -> Result<(), String> {
+    pub fn check_reach(&self, arm: usize, wp: Waypoint, place: &Place) -> Result<(), Cause> {
         let a = &self.arms[arm];
         let d = (wp.at.x - a.geom.base[0]).hypot(wp.at.y - a.geom.base[1]);
         if d > a.geom.reach + 1e-6 {
-            return Err(format!(
-                "unreachable: {place}: the tool point ({:.1}, {:.1}) is {d:.0} mm from `{}`'s base, beyond its reach of {:.0} mm",
-                wp.at.x, wp.at.y, a.geom.name, a.geom.reach
-            ));
+            return Err(Cause::BeyondReach {
+                arm: a.geom.name.clone(),
+                place: place.clone(),
+                at: [wp.at.x, wp.at.y],
+                distance_mm: d,
+                reach_mm: a.geom.reach,
+            });
         }
         let r = kinematics::tool_down(nearest_half_turn(wp.yaw, a.yaw));
         self.solve(arm, wp.at, &r, place).map(|_| ())
@@ -294,7 +259,7 @@ impl Cell {
 
     /// Check a whole tool path before moving: every corner and points along each straight line
     /// between them (every 25 mm), from where the tool is now.
-    pub(crate) fn check_path(&self, arm: usize, path: &[(Waypoint, &str)]) -> Result<(), String> {
+    pub(crate) fn check_path(&self, arm: usize, path: &[(Waypoint, &Place)]) -> Result<(), Cause> {
         let mut from = {
             let p = self.tool_pose(arm).translation.vector;
             Waypoint {
@@ -311,27 +276,11 @@ impl Cell {
                     at: from.at + (wp.at - from.at) * s,
                     yaw: wp.yaw,
                 };
-                self.check_reach(arm, p, place, None)?;
+                self.check_reach(arm, p, place)?;
             }
             from = *wp;
         }
         Ok(())
-    }
-
-    /// Move the tool in a straight line to `wp`, re-solving IK every tick.
-    pub fn move_tool(
-        &mut self,
-        arm: usize,
-        wp: Waypoint,
-        speed: f64,
-        place: &str,
-    ) -> Result<(), String> {
-        self.run_micros(vec![Micro::Tool {
-            arm,
-            goal: Goal::To(wp),
-            speed,
-            place: place.to_string(),
-        }])
     }
 
     /// Under a `slip:` fault, the grip on that tube gives way (the joint is gone; the fingers stay).
@@ -347,13 +296,11 @@ impl Cell {
         if let Some(j) = self.arms[arm].grasp.as_mut().and_then(|g| g.joint.take()) {
             self.phys.world.remove_impulse_joint(j);
             let name = self.tubes[tube].geom.name.clone();
-            self.event(format!("fault injected: the grip on `{name}` gives way"));
+            self.event(
+                EventKind::Fault,
+                format!("fault injected: the grip on `{name}` gives way"),
+            );
         }
-    }
-
-    /// Open or close the fingers to `gap` (inner face from the tool's centre plane).
-    pub fn move_fingers(&mut self, arm: usize, gap: f64) -> Result<(), String> {
-        self.run_micros(vec![Micro::Fingers { arm, gap }])
     }
 
     /// The finger gap that clears a tube of `radius`, mm: the radius plus `FINGER_OPEN_GAP`.
@@ -361,18 +308,8 @@ impl Cell {
         radius + FINGER_OPEN_GAP
     }
 
-    /// Move a clamp's jaws to `gap` from its axis.
-    pub fn move_jaws(&mut self, clamp: usize, gap: f64) -> Result<(), String> {
-        self.run_micros(vec![Micro::Jaws { clamp, gap }])
-    }
-
-    /// Let the cell run for `seconds` of simulated time with nothing commanded.
-    pub fn wait(&mut self, seconds: f64) -> Result<(), String> {
-        self.run_micros(vec![Micro::Wait { seconds }])
-    }
-
-    pub(crate) fn event(&mut self, what: String) {
-        let kind = event_kind(&what);
+    /// Record an event of `kind` on the run's clock, for the report and the trace.
+    pub(crate) fn event(&mut self, kind: EventKind, what: String) {
         self.trace.events.push(crate::trace::TraceEvent {
             t: (self.time * 1e6).round() / 1e6,
             step: self.step.map(|s| s + 1),
@@ -383,38 +320,9 @@ impl Cell {
             time: self.time,
             step: self.step,
             command: self.command.clone(),
+            kind,
             what,
         });
-    }
-}
-
-/// The trace's event kind of an event text.
-fn event_kind(what: &str) -> &'static str {
-    if what.starts_with("log") {
-        "log"
-    } else if what.starts_with("fault") {
-        "fault"
-    } else if what.contains(" grasped ") {
-        "grasp"
-    } else if what.contains(" released ") {
-        "release"
-    } else if what.starts_with("welded") {
-        "weld"
-    } else if what.starts_with("failure") {
-        "failure"
-    } else {
-        "note"
-    }
-}
-
-pub(crate) fn ik_message(arm: &str, place: &str, e: &IkFailure) -> String {
-    match e {
-        IkFailure::TooFar { needed, available } => format!(
-            "unreachable: `{arm}` cannot reach {place}: its wrist would need {needed:.0} mm from the shoulder, the arm spans {available:.0} mm"
-        ),
-        IkFailure::TooClose => {
-            format!("unreachable: {place} is too close to `{arm}`'s base for its elbow to fold")
-        }
     }
 }
 

@@ -8,6 +8,7 @@ use crate::cell::Cell;
 use crate::judge;
 use crate::layout::Layout;
 use crate::report::JointKind;
+use crate::trace::EventKind;
 use nalgebra::Vector3;
 use serde::Serialize;
 use stdlib::{Handle, SceneFact, welding};
@@ -333,10 +334,12 @@ impl Cell {
 
     /// Did a one-shot fault (a grip made to give way) act in plan step `step` (0-based, as the
     /// cell numbers steps)? Its failure need not recur when the same action is tried again.
+    /// Every fault event is one: the other faults (`missing:`, `moved:`) act when the cell is
+    /// built, not in a step.
     pub fn transient_fault_in(&self, step: usize) -> bool {
         self.events
             .iter()
-            .any(|e| e.step == Some(step) && e.what.starts_with("fault injected: the grip"))
+            .any(|e| e.step == Some(step) && e.kind == EventKind::Fault)
     }
 
     /// The handle of a scene object by name (for callers holding names).

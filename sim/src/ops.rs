@@ -1,26 +1,22 @@
 //! The pieces the robot commands are made of: where the program believes a tube lies, grip
 //! points clear of other tubes, the grasp (only on contact) and release, the seating check
-//! after a placement, tube segments, and welded tubes joined into one rigid tree.
+//! after a placement, tube segments, and welded tubes joined into one rigid tree. It checks
+//! single poses and contacts; which pieces a command needs is `commands`' business.
 
+use crate::cause::{Cause, Place};
 use crate::cell::{
     Cell, FINGER_LEN, FINGER_OPEN_GAP, FINGER_THICK, FINGER_TIP, FINGER_WIDTH, Grasp, plan_iso,
 };
 use crate::judge::Segment;
 use crate::kinematics;
 use crate::layout::{Layout, PlanPose, Start};
-use crate::motion::{FAST, SLOW, Waypoint, nearest_half_turn};
+use crate::moves::{APPROACH, FAST, Micro, SLOW, TRAVEL_Z, Waypoint, nearest_half_turn};
 use crate::physics::{from_pose, to_pose};
-use crate::tracks::{Goal, Micro};
+use crate::trace::EventKind;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 use stdlib::Handle;
 
-/// Height of the tool centre point when carrying or travelling, mm above the table.
-pub const TRAVEL_Z: f64 = 130.0;
-/// The tool stands this high above a place before descending to it, mm.
-pub const APPROACH: f64 = 70.0;
-/// A tube is released this far above its seat and drops onto it, mm.
-pub(crate) const RELEASE_DROP: f64 = 0.3;
 /// Fingers "touch" a tube within this distance, mm.
 const TOUCH: f64 = 0.5;
 /// A closed jaw stands this far from the tube's side: it locates the tube without wedging a
@@ -32,30 +28,21 @@ pub(crate) const GRIP_OFFSETS: [f64; 9] = [
     0.0, 35.0, -35.0, 105.0, -105.0, 140.0, -140.0, 175.0, -175.0,
 ];
 
-/// A tool move as a micro.
-pub(crate) fn tool(arm: usize, wp: Waypoint, speed: f64, place: &str) -> Micro {
-    Micro::Tool {
-        arm,
-        goal: Goal::To(wp),
-        speed,
-        place: place.to_string(),
-    }
-}
-
 impl Cell {
-    pub(crate) fn place_name(&self, h: Handle) -> String {
-        let kind = if self.layout.fastener(h).is_some() {
-            "fastener"
+    /// The place `h` names: a fastener, a container, or another object.
+    pub(crate) fn place_name(&self, h: Handle) -> Place {
+        let name = self.spec.name(h).to_string();
+        if self.layout.fastener(h).is_some() {
+            Place::Fastener { name }
         } else if self.layout.container(h).is_some() {
-            "container"
+            Place::Container { name }
         } else {
-            "place"
-        };
-        format!("{kind} `{}`", self.spec.name(h))
+            Place::Object { name }
+        }
     }
 
     /// Where the program believes tube `ti` lies when it is in place `place`.
-    pub(crate) fn believed_pose(&self, ti: usize, place: Handle) -> Result<PlanPose, String> {
+    pub(crate) fn believed_pose(&self, ti: usize, place: Handle) -> Result<PlanPose, Cause> {
         let t = &self.tubes[ti].geom;
         if let Some((h, p)) = self.seen.get(&ti)
             && *h == place
@@ -72,25 +59,27 @@ impl Cell {
             };
             return Ok(self.layout.slot_pose(c, slot, t.radius));
         }
-        Err(format!(
-            "`{}` has no geometry: it is neither a container nor a fastener",
-            self.spec.name(place)
-        ))
+        Err(Cause::NoGeometry {
+            object: self.spec.name(place).to_string(),
+        })
     }
 
-    pub(crate) fn arm_of(&self, robot: Handle) -> Result<usize, String> {
-        self.arm_index(robot)
-            .ok_or_else(|| format!("`{}` is not a robot of this cell", self.spec.name(robot)))
+    pub(crate) fn arm_of(&self, robot: Handle) -> Result<usize, Cause> {
+        self.arm_index(robot).ok_or_else(|| Cause::NotARobot {
+            name: self.spec.name(robot).to_string(),
+        })
     }
 
-    pub(crate) fn tube_of(&self, object: Handle) -> Result<usize, String> {
-        self.tube_index(object)
-            .ok_or_else(|| format!("`{}` is not a tube of this cell", self.spec.name(object)))
+    pub(crate) fn tube_of(&self, object: Handle) -> Result<usize, Cause> {
+        self.tube_index(object).ok_or_else(|| Cause::NotATube {
+            name: self.spec.name(object).to_string(),
+        })
     }
 
-    pub(crate) fn clamp_of(&self, f: Handle) -> Result<usize, String> {
-        self.clamp_index(f)
-            .ok_or_else(|| format!("`{}` is not a fastener of this cell", self.spec.name(f)))
+    pub(crate) fn clamp_of(&self, f: Handle) -> Result<usize, Cause> {
+        self.clamp_index(f).ok_or_else(|| Cause::NotAFastener {
+            name: self.spec.name(f).to_string(),
+        })
     }
 
     pub(crate) fn above(p: &PlanPose, dz: f64) -> Waypoint {
@@ -146,7 +135,7 @@ impl Cell {
         arm: usize,
         ti: usize,
         pose: &PlanPose,
-        place: &str,
+        place: &Place,
     ) -> Vec<Micro> {
         let radius = self.tubes[ti].geom.radius;
         vec![
@@ -158,8 +147,8 @@ impl Cell {
                 arm,
                 gap: radius + FINGER_OPEN_GAP,
             },
-            tool(arm, Cell::travel(pose), FAST, place),
-            tool(arm, Cell::above(pose, 0.0), SLOW, place),
+            Micro::tool(arm, Cell::travel(pose), FAST, place),
+            Micro::tool(arm, Cell::above(pose, 0.0), SLOW, place),
             Micro::Fingers {
                 arm,
                 gap: radius + 0.05,
@@ -168,30 +157,31 @@ impl Cell {
             Micro::Attach {
                 arm,
                 tube: ti,
-                place: place.to_string(),
+                place: place.clone(),
             },
         ]
     }
 
     /// Form the grasp: a fixed joint between tool and tube, only if both fingers touch the tube.
-    pub(crate) fn attach(&mut self, arm: usize, ti: usize, place: &str) -> Result<(), String> {
+    pub(crate) fn attach(&mut self, arm: usize, ti: usize, place: &Place) -> Result<(), Cause> {
         let name = self.tubes[ti].geom.name.clone();
         let touching = self.fingers_touching(arm, ti);
         let Some(body) = self.tube_body(ti).filter(|_| touching == [true, true]) else {
+            let (tube, place) = (name, place.clone());
             return Err(match touching {
-                [false, false] => format!(
-                    "grasp failed at {place}: the fingers closed on nothing (tube `{name}` is not there)"
-                ),
-                _ => format!("grasp failed at {place}: only one finger touches tube `{name}`"),
+                [false, false] => Cause::ClosedOnNothing { tube, place },
+                _ => Cause::OneFinger { tube, place },
             });
         };
         let tool = self.tool_pose(arm);
         let mass = self.tubes[ti].geom.mass;
         if mass > self.arms[arm].geom.payload {
-            return Err(format!(
-                "payload: tube `{name}` weighs {mass:.2} kg, more than `{}`'s payload of {:.2} kg",
-                self.arms[arm].geom.name, self.arms[arm].geom.payload
-            ));
+            return Err(Cause::Payload {
+                tube: name,
+                mass_kg: mass,
+                arm: self.arms[arm].geom.name.clone(),
+                payload_kg: self.arms[arm].geom.payload,
+            });
         }
         let rel = tool.inverse() * from_pose(self.phys.world.bodies[body].position());
         let tool_body = self.arms[arm].links[4];
@@ -204,10 +194,10 @@ impl Cell {
             joint: Some(j),
             rel,
         });
-        self.event(format!(
-            "`{}` grasped `{name}` at {place}",
-            self.arms[arm].geom.name
-        ));
+        self.event(
+            EventKind::Grasp,
+            format!("`{}` grasped `{name}` at {place}", self.arms[arm].geom.name),
+        );
         Ok(())
     }
 
@@ -218,7 +208,10 @@ impl Cell {
                 self.phys.world.remove_impulse_joint(j);
             }
             let name = self.tubes[g.tube].geom.name.clone();
-            self.event(format!("`{}` released `{name}`", self.arms[arm].geom.name));
+            self.event(
+                EventKind::Release,
+                format!("`{}` released `{name}`", self.arms[arm].geom.name),
+            );
         }
     }
 
@@ -230,18 +223,6 @@ impl Cell {
                 arm,
                 gap: self.tubes[ti].geom.radius + FINGER_OPEN_GAP,
             },
-        ]
-    }
-
-    pub(crate) fn retreat_micros(arm: usize) -> Vec<Micro> {
-        vec![
-            Micro::Tool {
-                arm,
-                goal: Goal::Up,
-                speed: SLOW,
-                place: "its retreat".into(),
-            },
-            Micro::Target { arm, tube: None },
         ]
     }
 
@@ -298,6 +279,9 @@ impl Cell {
         };
         let room = self.tubes[ti].geom.length / 2.0 - FINGER_WIDTH / 2.0 - 5.0;
         let mut first_clear = None;
+        let here = Place::Tube {
+            name: self.tubes[ti].geom.name.clone(),
+        };
         for u in GRIP_OFFSETS.iter().copied().filter(|u| u.abs() <= room) {
             let (a, b) = (at(src, yaw_src, u), at(dst, yaw_dst, u));
             let tool = |p: &PlanPose| {
@@ -308,8 +292,8 @@ impl Cell {
             };
             if self.fingers_clear(ti, &tool(&a), gap) && self.fingers_clear(ti, &tool(&b), gap) {
                 let reaches = |p: &PlanPose| {
-                    self.check_reach(arm, Cell::above(p, 0.0), "", None).is_ok()
-                        && self.check_reach(arm, Cell::travel(p), "", None).is_ok()
+                    self.check_reach(arm, Cell::above(p, 0.0), &here).is_ok()
+                        && self.check_reach(arm, Cell::travel(p), &here).is_ok()
                 };
                 if reaches(&a) && reaches(&b) {
                     return (a, b);
@@ -325,8 +309,8 @@ impl Cell {
         &self,
         ti: usize,
         place: Handle,
-        place_name: &str,
-    ) -> Result<(), String> {
+        place_name: &Place,
+    ) -> Result<(), Cause> {
         let Some(pose) = self.tube_pose(ti) else {
             return Ok(());
         };
@@ -345,9 +329,11 @@ impl Cell {
         let axis = t.rotation * Vector3::x();
         let across = (d - axis * d.dot(&axis)).norm();
         if across > 3.0 {
-            return Err(format!(
-                "tube `{name}` is not seated in {place_name}: it lies {across:.1} mm off the place's axis"
-            ));
+            return Err(Cause::NotSeated {
+                tube: name.clone(),
+                place: place_name.clone(),
+                off_mm: across,
+            });
         }
         Ok(())
     }

@@ -5,13 +5,13 @@
 //! command. Then the command rules are re-synchronised with what the cell shows (`observe`).
 //! It does not plan: which commands follow is the caller's business.
 
+use crate::cause::Place;
 use crate::cell::{Cell, FINGER_OPEN_GAP, Grasp};
-use crate::motion::{FAST, SLOW};
+use crate::moves::{APPROACH, FAST, Goal, Micro, RELEASE_DROP, SLOW, TRAVEL_Z, Waypoint};
 use crate::observe::Seen;
-use crate::ops::{RELEASE_DROP, tool};
 use crate::physics::{from_pose, to_pose};
 use crate::report::Failure;
-use crate::tracks::Micro;
+use crate::trace::EventKind;
 use nalgebra::Vector3;
 use rapier3d::prelude::*;
 
@@ -62,9 +62,9 @@ impl Cell {
                             },
                             Micro::Tool {
                                 arm,
-                                goal: crate::tracks::Goal::Up,
+                                goal: Goal::Up,
                                 speed: SLOW,
-                                place: "its retreat".into(),
+                                place: Place::Retreat,
                             },
                             Micro::Target { arm, tube: None },
                         ],
@@ -72,22 +72,17 @@ impl Cell {
                 }
             };
             let call = format!("recovery({name}): {what}");
-            self.event(call.clone());
+            self.event(EventKind::Note, call.clone());
             let rec = self.start_record(&call);
             match self.run_micros(micros) {
                 Ok(()) => {
                     self.finish_record(rec, "ok".into());
                     done.push(format!("`{name}` {what}"));
                 }
-                Err(reason) => {
-                    self.finish_record(rec, reason.clone());
-                    let f = Failure {
-                        step: None,
-                        command: call,
-                        time: self.time,
-                        reason: format!("{reason} (recovering from: {failed})"),
-                        robot: Some(name),
-                    };
+                Err(cause) => {
+                    self.finish_record(rec, cause.to_string());
+                    let f =
+                        Failure::new(None, call, self.time, cause, Some(name)).recovering(failed);
                     let msg = f.to_string();
                     self.failure = Some(f);
                     self.snapshot();
@@ -126,7 +121,7 @@ impl Cell {
 
     /// A note on the run's clock (the trace's `note` events), e.g. where a repaired plan starts.
     pub fn note(&mut self, what: &str) {
-        self.event(what.to_string());
+        self.event(EventKind::Note, what.to_string());
     }
 
     fn clamp_size(&self) -> f64 {
@@ -139,9 +134,9 @@ impl Cell {
         let name = self.tubes[ti].geom.name.clone();
         let up = Micro::Tool {
             arm,
-            goal: crate::tracks::Goal::Up,
+            goal: Goal::Up,
             speed: SLOW,
-            place: "its retreat".into(),
+            place: Place::Retreat,
         };
         let keep = (
             format!("lifts `{name}` clear and keeps holding it"),
@@ -155,32 +150,28 @@ impl Cell {
         }
         let place = self.place_name(from);
         let p = self.tool_pose(arm).translation.vector;
-        let lifted = crate::motion::Waypoint {
-            at: nalgebra::Point3::new(
-                p.x,
-                p.y,
-                crate::ops::TRAVEL_Z.max(p.z + crate::ops::APPROACH),
-            ),
+        let lifted = Waypoint {
+            at: nalgebra::Point3::new(p.x, p.y, TRAVEL_Z.max(p.z + APPROACH)),
             yaw: self.arms[arm].yaw,
         };
         let path = [
-            (lifted, place.as_str()),
-            (Cell::travel(&src), place.as_str()),
-            (Cell::above(&src, 20.0), place.as_str()),
-            (Cell::above(&src, RELEASE_DROP), place.as_str()),
+            (lifted, &place),
+            (Cell::travel(&src), &place),
+            (Cell::above(&src, 20.0), &place),
+            (Cell::above(&src, RELEASE_DROP), &place),
         ];
         if self.check_path(arm, &path).is_err() {
             return keep;
         }
         let mut m = vec![
             up,
-            tool(arm, Cell::travel(&src), FAST, &place),
-            tool(arm, Cell::above(&src, 20.0), SLOW, &place),
-            tool(arm, Cell::above(&src, RELEASE_DROP), SLOW / 3.0, &place),
+            Micro::tool(arm, Cell::travel(&src), FAST, &place),
+            Micro::tool(arm, Cell::above(&src, 20.0), SLOW, &place),
+            Micro::tool(arm, Cell::above(&src, RELEASE_DROP), SLOW / 3.0, &place),
         ];
         m.extend(self.release_micros(arm, ti));
         m.push(Micro::Wait { seconds: 0.1 });
-        m.extend(Cell::retreat_micros(arm));
+        m.extend(Micro::retreat(arm));
         (format!("puts `{name}` back in {place}"), m)
     }
 

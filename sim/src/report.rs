@@ -2,7 +2,9 @@
 //! the final poses, goals verified or not, the hold check and the verdict; rendered as a human
 //! table, JSON and a per-step pose trace. Deterministic: simulated time only, no wall clock.
 
+use crate::cause::Cause;
 use crate::config::Fault;
+pub use crate::trace::EventKind;
 use serde::Serialize;
 
 /// Something that happened during the run (a grasp, a weld, a fault, a failure), on the simulated clock.
@@ -14,6 +16,8 @@ pub struct Event {
     pub step: Option<usize>,
     /// The command running when it happened.
     pub command: String,
+    /// What kind of event it is, set where it happens.
+    pub kind: EventKind,
     /// What happened, in words.
     pub what: String,
 }
@@ -27,10 +31,83 @@ pub struct Failure {
     pub command: String,
     /// Simulated time of the failure, seconds.
     pub time: f64,
-    /// Why it failed, in words.
+    /// Why it failed, in words: the cause's, then the failure it was recovering from and the
+    /// faults injected, if any (kept equal to `Failure::words`).
     pub reason: String,
+    /// Why it failed, as data.
+    pub cause: Cause,
+    /// The failure whose recovery motion this one is.
+    pub recovering_from: Option<Box<Failure>>,
+    /// The faults injected in the run (named at the end of `reason`).
+    pub injected: Vec<Fault>,
     /// The robot whose track the failing command was in.
     pub robot: Option<String>,
+}
+
+/// What an injected fault did, in words.
+fn fault_effect(f: &Fault) -> String {
+    match f {
+        Fault::Slip(t) => format!("the grip on `{t}` was made to give way"),
+        Fault::Missing(t) => format!("tube `{t}` was taken out of the cell"),
+        Fault::Moved {
+            fastener,
+            along,
+            across,
+        } => format!(
+            "fastener `{fastener}` was displaced {along} mm along its axis and {across} mm across it"
+        ),
+    }
+}
+
+impl Failure {
+    /// A failure of `command` for `cause`.
+    pub fn new(
+        step: Option<usize>,
+        command: impl Into<String>,
+        time: f64,
+        cause: Cause,
+        robot: Option<String>,
+    ) -> Failure {
+        let mut f = Failure {
+            step,
+            command: command.into(),
+            time,
+            reason: String::new(),
+            cause,
+            recovering_from: None,
+            injected: Vec::new(),
+            robot,
+        };
+        f.reason = f.words();
+        f
+    }
+
+    /// The same failure, met while recovering from `from`.
+    pub fn recovering(mut self, from: Failure) -> Failure {
+        self.recovering_from = Some(Box::new(from));
+        self.reason = self.words();
+        self
+    }
+
+    /// The same failure in a run with `faults` injected.
+    pub fn with_injected(mut self, faults: &[Fault]) -> Failure {
+        self.injected = faults.to_vec();
+        self.reason = self.words();
+        self
+    }
+
+    /// Why it failed, in words: the cause, `(recovering from: …)`, `[injected fault: …]`.
+    pub fn words(&self) -> String {
+        let mut s = self.cause.to_string();
+        if let Some(from) = &self.recovering_from {
+            s.push_str(&format!(" (recovering from: {from})"));
+        }
+        if !self.injected.is_empty() {
+            let effects: Vec<String> = self.injected.iter().map(fault_effect).collect();
+            s.push_str(&format!(" [injected fault: {}]", effects.join("; ")));
+        }
+        s
+    }
 }
 
 impl std::fmt::Display for Failure {

@@ -4,9 +4,11 @@
 //! failure stops the run (every later call fails with the same reason). Step ends snapshot
 //! where every tube is; a panic of the physics engine is an internal-error failure.
 
+use crate::cause::Cause;
 use crate::cell::Cell;
+use crate::moves::{Cmd, Track};
 use crate::report::{CommandRecord, Failure, StepRecord, TubeState};
-use crate::tracks::{Cmd, Track};
+use crate::trace::EventKind;
 use nalgebra::Vector3;
 use stdlib::{Handle, Robot, RobotError, RobotResult};
 
@@ -38,16 +40,16 @@ impl Cell {
             outcome: reason.clone(),
         });
         let robot = self.track.map(|h| self.spec.name(h).to_string());
-        let failure = Failure {
-            step: self.step,
-            command: call,
+        let failure = Failure::new(
+            self.step,
+            call,
             time,
-            reason,
+            Cause::Refused { rule: reason },
             robot,
-        };
+        );
         let msg = failure.to_string();
         self.failure = Some(failure);
-        self.event(format!("failure: {msg}"));
+        self.event(EventKind::Failure, format!("failure: {msg}"));
         self.snapshot();
         Err(RobotError::new(msg))
     }
@@ -94,20 +96,13 @@ impl Cell {
             self.run_step_tracks(tracks)
         }));
         match r {
-            Ok(Ok(())) => Ok(()),
-            Ok(Err(msg)) => Err(RobotError::new(msg)),
+            Ok(r) => r,
             Err(payload) => {
                 self.poisoned = true;
-                let failure = Failure {
-                    step: self.step,
-                    command: self.command.clone(),
-                    time: self.time,
-                    reason: format!(
-                        "internal error: the physics engine panicked ({}); this is a bug in asmplan, not in the program",
-                        stdlib::runtime::panic_text(&*payload)
-                    ),
-                    robot: None,
+                let cause = Cause::EnginePanic {
+                    message: stdlib::runtime::panic_text(&*payload).to_string(),
                 };
+                let failure = Failure::new(self.step, self.command.clone(), self.time, cause, None);
                 let msg = failure.to_string();
                 self.failure = Some(failure);
                 Err(RobotError::new(msg))
@@ -290,6 +285,6 @@ impl Robot for Cell {
     }
 
     fn log(&mut self, message: &str) {
-        self.event(format!("log: {message}"));
+        self.event(EventKind::Log, format!("log: {message}"));
     }
 }

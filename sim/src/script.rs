@@ -2,6 +2,7 @@
 //! cell from the scene, let stdlib's runtime drive the `Robot` calls, then judge. A script error
 //! that is not a robot failure (a bad argument, a limit) becomes the run's failure with its line.
 
+use crate::cause::Cause;
 use crate::cell::Cell;
 use crate::config::SimConfig;
 use crate::error::SetupError;
@@ -42,16 +43,20 @@ impl Stopped {
     pub fn apply(&self, report: &mut Report, cell_failed: bool) {
         let e = &self.error;
         if !cell_failed && self.is_script_error() {
-            report.failure = Some(Failure {
-                step: e.step,
-                command: match e.line {
-                    Some(l) => format!("script line {l}"),
-                    None => "script".into(),
-                },
-                time: report.sim_time_s,
-                reason: e.message.clone(),
-                robot: None,
-            });
+            let command = match e.line {
+                Some(l) => format!("script line {l}"),
+                None => "script".into(),
+            };
+            let cause = Cause::Script {
+                message: e.message.clone(),
+            };
+            report.failure = Some(Failure::new(
+                e.step,
+                command,
+                report.sim_time_s,
+                cause,
+                None,
+            ));
             report.verdict = Verdict::ExecutionFailed;
         }
         report.script_error = Some(e.to_string());

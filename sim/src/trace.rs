@@ -92,6 +92,41 @@ pub struct FrameOut {
     pub fingers: Vec<f32>,
 }
 
+/// What kind of thing an event is; serialised as its lower-case word.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EventKind {
+    /// An arm grasped a tube.
+    Grasp,
+    /// An arm let go of a tube.
+    Release,
+    /// Two tubes were welded.
+    Weld,
+    /// An injected fault acted (a `slip:` grip giving way).
+    Fault,
+    /// The run failed.
+    Failure,
+    /// The program's `log`/`print`.
+    Log,
+    /// Anything else: a recovery motion, where a repaired plan starts, the trace truncated.
+    Note,
+}
+
+impl EventKind {
+    /// The kind's word, as serialised (`grasp`, `release`, …).
+    pub fn word(self) -> &'static str {
+        match self {
+            EventKind::Grasp => "grasp",
+            EventKind::Release => "release",
+            EventKind::Weld => "weld",
+            EventKind::Fault => "fault",
+            EventKind::Failure => "failure",
+            EventKind::Log => "log",
+            EventKind::Note => "note",
+        }
+    }
+}
+
 /// An event on the trace's clock.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TraceEvent {
@@ -100,7 +135,7 @@ pub struct TraceEvent {
     /// The 1-based plan step running (`null`: between steps or in the final checks).
     pub step: Option<usize>,
     /// `grasp`, `release`, `weld`, `fault`, `failure`, `log`, `note`.
-    pub kind: &'static str,
+    pub kind: EventKind,
     /// What happened, in words.
     pub what: String,
 }
@@ -293,7 +328,7 @@ impl Trace {
             self.events.push(TraceEvent {
                 t,
                 step,
-                kind: "note",
+                kind: EventKind::Note,
                 what: format!(
                     "trace truncated: more than {} MiB of frames; later frames are not recorded",
                     TRACE_BUDGET_BYTES >> 20

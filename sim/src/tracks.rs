@@ -1,150 +1,20 @@
-//! Concurrent execution: each robot's track of a plan step is a queue of commands, each command
-//! a list of motions (tool moves, finger and jaw travel, waits) and instant actions (grasp,
-//! release, weld, checks). All tracks advance together, one physics tick at a time, on one clock;
-//! the first failure in any track stops the step. It does not know what a command means: the
-//! commands are expanded into motions by `ops` when each one starts.
+//! Concurrent execution: each robot's track of a plan step (`moves::Track`) is a queue of
+//! commands, each command a list of motions (tool moves, finger and jaw travel, waits) and
+//! instant actions (grasp, release, weld, checks). All tracks advance together, one physics tick
+//! at a time, on one clock; the first failure in any track stops the step and is recorded as
+//! the step's `Failure`. It does not know what a command means: `commands` expands each into
+//! motions when it starts.
 
+use crate::cause::{Cause, Place};
 use crate::cell::Cell;
 use crate::kinematics;
-use crate::motion::{TURN, Waypoint, nearest_half_turn};
+use crate::moves::{
+    APPROACH, Active, Goal, Micro, TRAVEL_Z, TURN, Track, Waypoint, nearest_half_turn,
+};
 use crate::report::{CommandRecord, Failure};
-use nalgebra::{Point3, Vector3};
-use stdlib::Handle;
-
-/// Where a tool move goes.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Goal {
-    To(Waypoint),
-    /// Straight up from wherever the tool is when the move starts, to travel height.
-    Up,
-}
-
-/// One piece of a command.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Micro {
-    Tool {
-        arm: usize,
-        goal: Goal,
-        speed: f64,
-        place: String,
-    },
-    Fingers {
-        arm: usize,
-        gap: f64,
-    },
-    Jaws {
-        clamp: usize,
-        gap: f64,
-    },
-    Wait {
-        seconds: f64,
-    },
-    /// Which tube the arm's fingers may touch from now on.
-    Target {
-        arm: usize,
-        tube: Option<usize>,
-    },
-    Attach {
-        arm: usize,
-        tube: usize,
-        place: String,
-    },
-    Release {
-        arm: usize,
-    },
-    CheckSeated {
-        tube: usize,
-        place: Handle,
-        name: String,
-    },
-    ClampState {
-        clamp: usize,
-        closed: bool,
-    },
-    Weld {
-        arm: usize,
-        a: usize,
-        b: usize,
-    },
-}
-
-/// A robot command waiting in a track.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Cmd {
-    Pick {
-        robot: Handle,
-        from: Handle,
-        to: Handle,
-        object: Handle,
-    },
-    Offset {
-        object: Handle,
-        dx: f64,
-        dy: f64,
-        robot: Option<Handle>,
-    },
-    Clamp {
-        robot: Handle,
-        fastener: Handle,
-        close: bool,
-    },
-    Weld {
-        robot: Handle,
-        a: Handle,
-        b: Handle,
-    },
-}
-
-/// A motion in progress: interpolation from where it started.
-#[derive(Clone, Debug)]
-enum Active {
-    Tool {
-        arm: usize,
-        start: Vector3<f64>,
-        end: Vector3<f64>,
-        yaw0: f64,
-        yaw1: f64,
-        place: String,
-        slip_at: u64,
-    },
-    Fingers {
-        arm: usize,
-        g0: f64,
-        g1: f64,
-    },
-    Jaws {
-        clamp: usize,
-        g0: f64,
-        g1: f64,
-    },
-    Wait,
-}
-
-/// One track of a step: its robot's commands in order.
-pub struct Track {
-    pub robot: Option<Handle>,
-    pub cmds: std::collections::VecDeque<(String, Cmd)>,
-    micros: std::collections::VecDeque<Micro>,
-    active: Option<(Active, u64, u64)>,
-    /// The command running and its record's index in the step record.
-    running: Option<(String, usize)>,
-}
-
-impl Track {
-    pub fn new(robot: Option<Handle>) -> Track {
-        Track {
-            robot,
-            cmds: std::collections::VecDeque::new(),
-            micros: std::collections::VecDeque::new(),
-            active: None,
-            running: None,
-        }
-    }
-
-    fn done(&self) -> bool {
-        self.cmds.is_empty() && self.micros.is_empty() && self.active.is_none()
-    }
-}
+use crate::trace::EventKind;
+use nalgebra::Point3;
+use stdlib::{RobotError, RobotResult};
 
 fn smooth(s: f64) -> f64 {
     s * s * (3.0 - 2.0 * s)
@@ -152,16 +22,40 @@ fn smooth(s: f64) -> f64 {
 
 impl Cell {
     /// Run micros on their own (outside a plan step, or in the final checks).
-    pub(crate) fn run_micros(&mut self, micros: Vec<Micro>) -> Result<(), String> {
-        let mut t = Track::new(None);
-        t.micros = micros.into();
-        let mut tracks = vec![t];
+    pub(crate) fn run_micros(&mut self, micros: Vec<Micro>) -> Result<(), Cause> {
+        let mut tracks = vec![Track::of_micros(micros)];
         self.run_tracks(&mut tracks).map_err(|(_, e)| e)
+    }
+
+    /// Move the tool in a straight line to `wp`, re-solving IK every tick.
+    pub fn move_tool(
+        &mut self,
+        arm: usize,
+        wp: Waypoint,
+        speed: f64,
+        place: &Place,
+    ) -> Result<(), Cause> {
+        self.run_micros(vec![Micro::tool(arm, wp, speed, place)])
+    }
+
+    /// Open or close the fingers to `gap` (inner face from the tool's centre plane).
+    pub fn move_fingers(&mut self, arm: usize, gap: f64) -> Result<(), Cause> {
+        self.run_micros(vec![Micro::Fingers { arm, gap }])
+    }
+
+    /// Move a clamp's jaws to `gap` from its axis.
+    pub fn move_jaws(&mut self, clamp: usize, gap: f64) -> Result<(), Cause> {
+        self.run_micros(vec![Micro::Jaws { clamp, gap }])
+    }
+
+    /// Let the cell run for `seconds` of simulated time with nothing commanded.
+    pub fn wait(&mut self, seconds: f64) -> Result<(), Cause> {
+        self.run_micros(vec![Micro::Wait { seconds }])
     }
 
     /// Advance every track together until all are done; the first failure stops them all and
     /// is returned with the index of the track it is blamed on.
-    pub(crate) fn run_tracks(&mut self, tracks: &mut [Track]) -> Result<(), (usize, String)> {
+    pub(crate) fn run_tracks(&mut self, tracks: &mut [Track]) -> Result<(), (usize, Cause)> {
         loop {
             let mut any = false;
             for (k, t) in tracks.iter_mut().enumerate() {
@@ -202,7 +96,7 @@ impl Cell {
 
     /// Start the track's next motion: run instant micros, expand the next command when its
     /// micros are used up. Ends with a motion active or the track done.
-    fn prepare(&mut self, t: &mut Track) -> Result<(), String> {
+    fn prepare(&mut self, t: &mut Track) -> Result<(), Cause> {
         while t.active.is_none() {
             let Some(m) = t.micros.pop_front() else {
                 if let Some((call, rec)) = t.running.take() {
@@ -234,11 +128,7 @@ impl Cell {
                     let wp = match goal {
                         Goal::To(wp) => wp,
                         Goal::Up => Waypoint {
-                            at: Point3::new(
-                                start.x,
-                                start.y,
-                                crate::ops::TRAVEL_Z.max(start.z + crate::ops::APPROACH),
-                            ),
+                            at: Point3::new(start.x, start.y, TRAVEL_Z.max(start.z + APPROACH)),
                             yaw: self.arms[arm].yaw,
                         },
                     };
@@ -291,7 +181,7 @@ impl Cell {
     }
 
     /// Pose the track's active motion for the coming tick.
-    fn advance(&mut self, t: &mut Track) -> Result<(), String> {
+    fn advance(&mut self, t: &mut Track) -> Result<(), Cause> {
         let Some((active, i, n)) = &mut t.active else {
             return Ok(());
         };
@@ -352,7 +242,7 @@ impl Cell {
     }
 
     /// Run the queued tracks of a step; on failure record it against the blamed command.
-    pub(crate) fn run_step_tracks(&mut self, mut tracks: Vec<Track>) -> Result<(), String> {
+    pub(crate) fn run_step_tracks(&mut self, mut tracks: Vec<Track>) -> RobotResult {
         match self.run_tracks(&mut tracks) {
             Ok(()) => {
                 for t in &mut tracks {
@@ -362,11 +252,11 @@ impl Cell {
                 }
                 Ok(())
             }
-            Err((k, reason)) => {
+            Err((k, cause)) => {
                 let mut blamed = String::new();
                 for (i, t) in tracks.iter_mut().enumerate() {
                     let outcome = if i == k {
-                        reason.clone()
+                        cause.to_string()
                     } else {
                         "stopped: another track failed".into()
                     };
@@ -381,18 +271,12 @@ impl Cell {
                     .get(k)
                     .and_then(|t| t.robot)
                     .map(|h| self.spec.name(h).to_string());
-                let failure = Failure {
-                    step: self.step,
-                    command: blamed,
-                    time: self.time,
-                    reason,
-                    robot,
-                };
+                let failure = Failure::new(self.step, blamed, self.time, cause, robot);
                 let msg = failure.to_string();
                 self.failure = Some(failure);
-                self.event(format!("failure: {msg}"));
+                self.event(EventKind::Failure, format!("failure: {msg}"));
                 self.snapshot();
-                Err(msg)
+                Err(RobotError::new(msg))
             }
         }
     }

@@ -717,8 +717,10 @@ fn arm_self_contact_between_non_adjacent_links_is_refused() {
         }
     }
     let (elbow, wrist, e) = found.expect("some folded pose touches the arm's own links");
+    let on_arm = |p: &sim::PartName| matches!(p, sim::PartName::Link { arm, .. } | sim::PartName::Finger { arm } if arm == "arm");
     assert!(
-        e.starts_with("self-collision: ") && e.matches("of `arm`").count() == 2,
+        matches!(&e, sim::Cause::SelfCollision { part, hit } if on_arm(part) && on_arm(hit)),
         "elbow {elbow}°, wrist {wrist}°: {e}"
     );
+    assert!(e.to_string().starts_with("self-collision: "), "{e}");
 }
