@@ -1,173 +1,12 @@
-//! Why a command or a check failed, as data: one `Cause` variant per kind of failure with the
-//! names and numbers it is about, the parts of the cell (`PartName`) and the places an arm
-//! works at (`Place`) it names. `Display` gives the words the reports and the trace show.
-//! It knows the words, not the cell: causes are made where failures are found.
+//! Why a command or a check failed, as data: one `Cause` variant per kind of failure, with the
+//! names (`named::PartName`, `named::Place`) and numbers it is about. `Display` gives the words
+//! the reports and the trace show. It knows the words, not the cell: causes are made where
+//! failures are found (`motion`, `ops`, `commands`, `finish`, `robot`, `script`).
 
 use crate::kinematics::LimitBreach;
+pub use crate::named::{ArmLink, PartName, Place};
 use serde::Serialize;
 use std::fmt;
-
-/// A link of an arm, turret to tool.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ArmLink {
-    /// Link 0, turned by the base joint.
-    Turret,
-    /// Link 1, shoulder to elbow.
-    UpperArm,
-    /// Link 2, elbow to wrist.
-    Forearm,
-    /// Link 3, the wrist.
-    Wrist,
-    /// Link 4, the tool and its palm.
-    Tool,
-}
-
-impl ArmLink {
-    /// The link of index `l` (0 turret … 4 tool; higher is the tool).
-    pub fn of_index(l: u32) -> ArmLink {
-        match l {
-            0 => ArmLink::Turret,
-            1 => ArmLink::UpperArm,
-            2 => ArmLink::Forearm,
-            3 => ArmLink::Wrist,
-            _ => ArmLink::Tool,
-        }
-    }
-
-    /// The link in words (`upper arm`).
-    pub fn word(self) -> &'static str {
-        match self {
-            ArmLink::Turret => "turret",
-            ArmLink::UpperArm => "upper arm",
-            ArmLink::Forearm => "forearm",
-            ArmLink::Wrist => "wrist",
-            ArmLink::Tool => "tool",
-        }
-    }
-}
-
-/// A physical part of the cell, by the names of the objects it belongs to.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum PartName {
-    /// The table top.
-    Table,
-    /// A container's tray plate.
-    Container {
-        /// The container.
-        name: String,
-    },
-    /// A fastener's fixed rails.
-    Cradle {
-        /// The fastener.
-        fastener: String,
-    },
-    /// One of a fastener's jaws.
-    Jaw {
-        /// The fastener.
-        fastener: String,
-    },
-    /// A tube, and the arm holding it, if one does.
-    Tube {
-        /// The tube.
-        name: String,
-        /// The arm whose grasp holds it.
-        held_by: Option<String>,
-    },
-    /// A link of an arm.
-    Link {
-        /// The robot.
-        arm: String,
-        /// Which link.
-        link: ArmLink,
-    },
-    /// One of an arm's two fingers.
-    Finger {
-        /// The robot.
-        arm: String,
-    },
-}
-
-impl fmt::Display for PartName {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            PartName::Table => f.write_str("the table"),
-            PartName::Container { name } => write!(f, "container `{name}`"),
-            PartName::Cradle { fastener } => write!(f, "the cradle of `{fastener}`"),
-            PartName::Jaw { fastener } => write!(f, "a jaw of `{fastener}`"),
-            PartName::Tube { name, held_by } => {
-                write!(f, "tube `{name}`")?;
-                match held_by {
-                    Some(arm) => write!(f, " (held by `{arm}`)"),
-                    None => Ok(()),
-                }
-            }
-            PartName::Link { arm, link } => write!(f, "the {} of `{arm}`", link.word()),
-            PartName::Finger { arm } => write!(f, "a finger of `{arm}`"),
-        }
-    }
-}
-
-/// Where an arm's tool goes: the place a command works at, or a motion of the controller's own.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Place {
-    /// A fastener's seat.
-    Fastener {
-        /// The fastener.
-        name: String,
-    },
-    /// A container's slot.
-    Container {
-        /// The container.
-        name: String,
-    },
-    /// An object that is neither a container nor a fastener.
-    Object {
-        /// The object.
-        name: String,
-    },
-    /// The joint of two tubes, where a weld is made.
-    Joint {
-        /// One tube.
-        a: String,
-        /// The other.
-        b: String,
-    },
-    /// A tube where it lies (an offset's grasp).
-    Tube {
-        /// The tube.
-        name: String,
-    },
-    /// The tool's rise to travel height after a command.
-    Retreat,
-    /// Where an arm is parked out of the way of the lift test.
-    Parking,
-    /// The hold check's lift, before a tube is chosen.
-    LiftTest,
-    /// The tube the hold check lifts an assembly by.
-    LiftTube {
-        /// The tube.
-        name: String,
-    },
-}
-
-impl fmt::Display for Place {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Place::Fastener { name } => write!(f, "fastener `{name}`"),
-            Place::Container { name } => write!(f, "container `{name}`"),
-            Place::Object { name } => write!(f, "place `{name}`"),
-            Place::Joint { a, b } => write!(f, "the joint of `{a}` and `{b}`"),
-            Place::Tube { name } => write!(f, "tube `{name}`"),
-            Place::Retreat => f.write_str("its retreat"),
-            Place::Parking => f.write_str("its parking place"),
-            Place::LiftTest => f.write_str("the lift test"),
-            Place::LiftTube { name } => write!(f, "tube `{name}` for the lift test"),
-        }
-    }
-}
 
 /// Why a run failed: what the sandbox found, with its data. `Display` is the failure's words.
 /// Serialised (the JSON report's `failure.cause`) with a `kind` tag, its fields beside it.
@@ -442,47 +281,6 @@ pub enum Cause {
 }
 
 impl Cause {
-    /// The `kind` tag of the cause, as in its JSON (`interference`, `beyond_span`, …).
-    pub fn kind(&self) -> &'static str {
-        match self {
-            Cause::StepBound { .. } => "step_bound",
-            Cause::Interpenetration { .. } => "interpenetration",
-            Cause::Collision { .. } => "collision",
-            Cause::Knocked { .. } => "knocked",
-            Cause::SelfCollision { .. } => "self_collision",
-            Cause::ArmsCollide { .. } => "arms_collide",
-            Cause::Slipped { .. } => "slipped",
-            Cause::BeyondReach { .. } => "beyond_reach",
-            Cause::BeyondSpan { .. } => "beyond_span",
-            Cause::TooClose { .. } => "too_close",
-            Cause::JointLimit { .. } => "joint_limit",
-            Cause::NoArmReaches { .. } => "no_arm_reaches",
-            Cause::NoGeometry { .. } => "no_geometry",
-            Cause::NotARobot { .. } => "not_a_robot",
-            Cause::NotATube { .. } => "not_a_tube",
-            Cause::NotAFastener { .. } => "not_a_fastener",
-            Cause::ClosedOnNothing { .. } => "closed_on_nothing",
-            Cause::OneFinger { .. } => "one_finger",
-            Cause::Payload { .. } => "payload",
-            Cause::NotSeated { .. } => "not_seated",
-            Cause::NotWhereSaid { .. } => "not_where_said",
-            Cause::Interference { .. } => "interference",
-            Cause::NotClamped { .. } => "not_clamped",
-            Cause::Moving { .. } => "moving",
-            Cause::WeldMissing { .. } => "weld_missing",
-            Cause::WeldOverlap { .. } => "weld_overlap",
-            Cause::WeldApart { .. } => "weld_apart",
-            Cause::TubeMissing { .. } => "tube_missing",
-            Cause::ShiftClamped { .. } => "shift_clamped",
-            Cause::ShiftWelded { .. } => "shift_welded",
-            Cause::Drift { .. } => "drift",
-            Cause::CameApart { .. } => "came_apart",
-            Cause::Refused { .. } => "refused",
-            Cause::Script { .. } => "script",
-            Cause::EnginePanic { .. } => "engine_panic",
-        }
-    }
-
     /// An arm's pose out of reach: too far for the declared reach or the arm's span, too
     /// close to fold, or past a joint limit.
     pub fn is_unreachable(&self) -> bool {
@@ -698,31 +496,62 @@ mod tests {
     }
 
     #[test]
-    fn the_kind_word_is_the_json_tag() {
+    fn the_json_tag_is_the_variant_in_snake_case() {
         let causes = [
-            Cause::StepBound { max_steps: 9 },
-            Cause::Interference {
-                tube: "a".into(),
-                place: Place::Fastener { name: "f".into() },
-                with: Box::new(PartName::Jaw {
-                    fastener: "f".into(),
-                }),
-                overlap_mm: 1.0,
-            },
-            Cause::BeyondSpan {
-                arm: "r".into(),
-                place: Place::Retreat,
-                needed_mm: 1.0,
-                available_mm: 0.5,
-            },
-            Cause::EnginePanic {
-                message: "x".into(),
-            },
+            (Cause::StepBound { max_steps: 9 }, "step_bound"),
+            (
+                Cause::Interference {
+                    tube: "a".into(),
+                    place: Place::Fastener { name: "f".into() },
+                    with: Box::new(PartName::Jaw {
+                        fastener: "f".into(),
+                    }),
+                    overlap_mm: 1.0,
+                },
+                "interference",
+            ),
+            (
+                Cause::BeyondSpan {
+                    arm: "r".into(),
+                    place: Place::Retreat,
+                    needed_mm: 1.0,
+                    available_mm: 0.5,
+                },
+                "beyond_span",
+            ),
+            (
+                Cause::JointLimit {
+                    arm: "r".into(),
+                    place: Place::Retreat,
+                    breach: LimitBreach::Wrist {
+                        deg: 130.0,
+                        limit_deg: 120.0,
+                    },
+                },
+                "joint_limit",
+            ),
+            (
+                Cause::EnginePanic {
+                    message: "x".into(),
+                },
+                "engine_panic",
+            ),
         ];
-        for c in causes {
+        for (c, kind) in causes {
             let v = serde_json::to_value(&c).expect("serialises");
-            assert_eq!(v["kind"], c.kind(), "{v}");
+            assert_eq!(v["kind"], kind, "{v}");
         }
+        let v = serde_json::to_value(Cause::JointLimit {
+            arm: "r".into(),
+            place: Place::Retreat,
+            breach: LimitBreach::Wrist {
+                deg: 130.0,
+                limit_deg: 120.0,
+            },
+        })
+        .expect("serialises");
+        assert_eq!(v["breach"]["joint"], "wrist", "{v}");
+        assert_eq!(v["place"]["kind"], "retreat", "{v}");
     }
 
     #[test]

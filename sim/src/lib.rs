@@ -16,6 +16,7 @@ pub mod kinematics;
 pub mod layout;
 pub mod motion;
 mod moves;
+pub mod named;
 pub mod observe;
 mod ops;
 pub mod physics;

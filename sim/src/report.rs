@@ -541,3 +541,39 @@ impl Report {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failures_words_are_its_cause_then_what_it_recovered_from_then_the_faults() {
+        let first = Failure::new(
+            Some(1),
+            "pick_and_place(arm, tray, f1, t1)",
+            2.5,
+            Cause::NotClamped { tube: "t1".into() },
+            Some("arm".into()),
+        );
+        assert_eq!(
+            first.reason,
+            "cannot weld: tube `t1` is not held by a closed clamp"
+        );
+        let then = Failure::new(
+            None,
+            "recovery(arm): opens its fingers and lifts clear",
+            3.0,
+            Cause::StepBound { max_steps: 10 },
+            Some("arm".into()),
+        )
+        .recovering(first)
+        .with_injected(&[Fault::Slip("t1".into())]);
+        assert_eq!(
+            then.reason,
+            "the run exceeded its bound of 10 physics steps (recovering from: step 2 (t = 2.50 s): \
+             pick_and_place(arm, tray, f1, t1): cannot weld: tube `t1` is not held by a closed clamp) \
+             [injected fault: the grip on `t1` was made to give way]"
+        );
+        assert_eq!(then.reason, then.words());
+    }
+}
