@@ -1,6 +1,7 @@
 //! The welding cell as rapier bodies: table, trays, clamp fixtures (fixed cradle pads and
 //! kinematic jaws), dynamic capsule tubes, and each arm's kinematic links and fingers.
-//! Building and posing bodies lives here; motions are in `motion`, robot commands in `ops`.
+//! Building and posing bodies lives here; it does not move anything over time (`motion`,
+//! `tracks`) nor know robot commands (`commands`, `ops`).
 
 use crate::config::SimConfig;
 use crate::error::SetupError;

@@ -3,7 +3,8 @@
 //! tube where the program says and its destination free of interference; a weld needs both tubes
 //! in closed clamps, at rest and touching (a negative gap is interference); an offset moves only
 //! a free tube; a clamp is worked only by an arm that reaches it. Every tool path is checked for
-//! reach and joint limits before it is driven.
+//! reach and joint limits before it is driven. A refusal is a `Cause`; it does not run motions
+//! (`tracks` does) or know the command rules of the recording robot (`robot`).
 
 use crate::cause::{Cause, PartName, Place};
 use crate::cell::{Cell, plan_iso};

@@ -1,6 +1,7 @@
 //! The end of a run: joints classified from the final poses and compared with the goals, pose
 //! errors against the fixtures, then the hold check (clamps open, settle, lift each welded
-//! assembly by one tube and see that all of it rises), and the `Report`.
+//! assembly by one tube and see that all of it rises), and the `Report`. It does not run the
+//! program: it judges the cell the program left.
 
 use crate::cause::{Cause, Place};
 use crate::cell::{Cell, FINGER_OPEN_GAP};

@@ -1,6 +1,7 @@
 //! What a run found: per-step commands and tube states, events, welds, joints classified from
 //! the final poses, goals verified or not, the hold check and the verdict; rendered as a human
 //! table, JSON and a per-step pose trace. Deterministic: simulated time only, no wall clock.
+//! Plain data and its rendering: it knows no cell.
 
 use crate::cause::Cause;
 use crate::config::Fault;

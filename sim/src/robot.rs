@@ -2,7 +2,8 @@
 //! robot's, the same as `exec --dry-run`), then queued in its robot's track; at `end_step` all
 //! tracks of the step run together on one clock. Outside a step a call runs at once. The first
 //! failure stops the run (every later call fails with the same reason). Step ends snapshot
-//! where every tube is; a panic of the physics engine is an internal-error failure.
+//! where every tube is; a panic of the physics engine is an internal-error failure. It does not
+//! expand commands into motions (`commands`) or run them (`tracks`).
 
 use crate::cause::Cause;
 use crate::cell::Cell;

@@ -1,6 +1,7 @@
 //! Running a lowered Rhai program in the cell: compile it in stdlib's sandboxed engine, build the
 //! cell from the scene, let stdlib's runtime drive the `Robot` calls, then judge. A script error
 //! that is not a robot failure (a bad argument, a limit) becomes the run's failure with its line.
+//! It knows programs and the `Robot` calls, not the physics behind them.
 
 use crate::cause::Cause;
 use crate::cell::Cell;

@@ -1,7 +1,8 @@
 //! The setup check before any motion, on exact shapes with zero tolerance (only the f32 numeric
 //! floor): no two fixtures overlap (cradles and jaws, the jaws open), no tray overlaps a
 //! fixture, and no tube where it starts overlaps anything but the place it lies in.
-//! Tubes at their fixture targets are checked when each is placed (`commands`).
+//! Tubes at their fixture targets are checked when each is placed (`commands`); nothing moves
+//! here.
 
 use crate::cell::Cell;
 use crate::commands::INTERFERENCE_FLOOR;

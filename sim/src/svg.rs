@@ -1,6 +1,7 @@
 //! The table from above as an SVG string: table, arm bases with reach circles, trays, fasteners
 //! (where believed, and where they stand if moved), tubes at their final poses, and welds: goal
 //! joints found (green), goal joints missing (red, at the fasteners' meeting point), extra welds.
+//! It draws a finished `Report`; it knows no cell and no physics.
 
 use crate::report::{Report, Verdict};
 use std::fmt::Write;
