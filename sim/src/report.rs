@@ -1,8 +1,11 @@
 //! What a run found: per-step commands and tube states, events, welds, joints classified from
 //! the final poses, goals verified or not, the hold check and the verdict; rendered as a human
 //! table, JSON and a per-step pose trace. Deterministic: simulated time only, no wall clock.
+//! Plain data and its rendering: it knows no cell.
 
+use crate::cause::Cause;
 use crate::config::Fault;
+pub use crate::trace::EventKind;
 use serde::Serialize;
 
 /// Something that happened during the run (a grasp, a weld, a fault, a failure), on the simulated clock.
@@ -14,6 +17,8 @@ pub struct Event {
     pub step: Option<usize>,
     /// The command running when it happened.
     pub command: String,
+    /// What kind of event it is, set where it happens.
+    pub kind: EventKind,
     /// What happened, in words.
     pub what: String,
 }
@@ -27,10 +32,83 @@ pub struct Failure {
     pub command: String,
     /// Simulated time of the failure, seconds.
     pub time: f64,
-    /// Why it failed, in words.
+    /// Why it failed, in words: the cause's, then the failure it was recovering from and the
+    /// faults injected, if any (kept equal to `Failure::words`).
     pub reason: String,
+    /// Why it failed, as data.
+    pub cause: Cause,
+    /// The failure whose recovery motion this one is.
+    pub recovering_from: Option<Box<Failure>>,
+    /// The faults injected in the run (named at the end of `reason`).
+    pub injected: Vec<Fault>,
     /// The robot whose track the failing command was in.
     pub robot: Option<String>,
+}
+
+/// What an injected fault did, in words.
+fn fault_effect(f: &Fault) -> String {
+    match f {
+        Fault::Slip(t) => format!("the grip on `{t}` was made to give way"),
+        Fault::Missing(t) => format!("tube `{t}` was taken out of the cell"),
+        Fault::Moved {
+            fastener,
+            along,
+            across,
+        } => format!(
+            "fastener `{fastener}` was displaced {along} mm along its axis and {across} mm across it"
+        ),
+    }
+}
+
+impl Failure {
+    /// A failure of `command` for `cause`.
+    pub fn new(
+        step: Option<usize>,
+        command: impl Into<String>,
+        time: f64,
+        cause: Cause,
+        robot: Option<String>,
+    ) -> Failure {
+        let mut f = Failure {
+            step,
+            command: command.into(),
+            time,
+            reason: String::new(),
+            cause,
+            recovering_from: None,
+            injected: Vec::new(),
+            robot,
+        };
+        f.reason = f.words();
+        f
+    }
+
+    /// The same failure, met while recovering from `from`.
+    pub fn recovering(mut self, from: Failure) -> Failure {
+        self.recovering_from = Some(Box::new(from));
+        self.reason = self.words();
+        self
+    }
+
+    /// The same failure in a run with `faults` injected.
+    pub fn with_injected(mut self, faults: &[Fault]) -> Failure {
+        self.injected = faults.to_vec();
+        self.reason = self.words();
+        self
+    }
+
+    /// Why it failed, in words: the cause, `(recovering from: …)`, `[injected fault: …]`.
+    pub fn words(&self) -> String {
+        let mut s = self.cause.to_string();
+        if let Some(from) = &self.recovering_from {
+            s.push_str(&format!(" (recovering from: {from})"));
+        }
+        if !self.injected.is_empty() {
+            let effects: Vec<String> = self.injected.iter().map(fault_effect).collect();
+            s.push_str(&format!(" [injected fault: {}]", effects.join("; ")));
+        }
+        s
+    }
 }
 
 impl std::fmt::Display for Failure {
@@ -462,5 +540,41 @@ impl Report {
             j.angle_deg = r1(j.angle_deg * 10.0) / 10.0;
             j.distance_mm = r1(j.distance_mm * 100.0) / 100.0;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failures_words_are_its_cause_then_what_it_recovered_from_then_the_faults() {
+        let first = Failure::new(
+            Some(1),
+            "pick_and_place(arm, tray, f1, t1)",
+            2.5,
+            Cause::NotClamped { tube: "t1".into() },
+            Some("arm".into()),
+        );
+        assert_eq!(
+            first.reason,
+            "cannot weld: tube `t1` is not held by a closed clamp"
+        );
+        let then = Failure::new(
+            None,
+            "recovery(arm): opens its fingers and lifts clear",
+            3.0,
+            Cause::StepBound { max_steps: 10 },
+            Some("arm".into()),
+        )
+        .recovering(first)
+        .with_injected(&[Fault::Slip("t1".into())]);
+        assert_eq!(
+            then.reason,
+            "the run exceeded its bound of 10 physics steps (recovering from: step 2 (t = 2.50 s): \
+             pick_and_place(arm, tray, f1, t1): cannot weld: tube `t1` is not held by a closed clamp) \
+             [injected fault: the grip on `t1` was made to give way]"
+        );
+        assert_eq!(then.reason, then.words());
     }
 }
