@@ -14,7 +14,6 @@ pub mod eval;
 mod lexer;
 pub mod model;
 mod parser;
-#[allow(missing_docs)] // documented by its owner after the numeric PDDL work lands
 pub mod pddl;
 pub mod prelude;
 pub mod render;

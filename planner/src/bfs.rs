@@ -18,7 +18,10 @@ pub enum Reference {
     /// A shortest plan: one operator per step (sequential) or a minimal-makespan parallel plan.
     Plan(Plan),
     /// Every reachable state was seen; none satisfies the goal.
-    NoPlan { states: usize },
+    NoPlan {
+        /// The number of reachable states.
+        states: usize,
+    },
     /// More than the allowed number of states.
     TooBig,
     /// The search's plan failed validation (a bug in the reference): withheld.

@@ -1,13 +1,14 @@
 //! Grounding a checked `Program` into a STRIPS `Task`: actions are instantiated by joining
 //! their preconditions against static facts and the relaxed-reachable fluents (a fixpoint),
 //! statics and `==`/`!=` are folded away, negative preconditions become complement facts,
-//! and what is unreachable or irrelevant to the goal is pruned. Knows no search.
+//! and what is unreachable or irrelevant to the goal is pruned. One run over every object, or
+//! `partial.rs`'s runs; which one is `grounding.rs`'s choice. Knows no search.
 
 use crate::budget::Budget;
 use crate::fxhash::{FxHashMap as HashMap, FxHashSet as HashSet};
 use crate::join::{ArgKey, AtomTable, EqTest, JoinAtom, JoinSpec, arg_key, join};
 use crate::task::{Fact, FactId, Operator, Task};
-use crate::vocab::{Engine, Limit, Options, Structure};
+use crate::vocab::{Limit, Options, Structure};
 use lang::model::{ActionId, Condition, ObjectId, PredId, Program, Term};
 use std::fmt;
 
@@ -15,12 +16,22 @@ use std::fmt;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum GroundError {
     /// More operators than the limit would be instantiated.
-    TooLarge { ops: usize, limit: usize },
+    TooLarge {
+        /// Operators instantiated when grounding stopped.
+        ops: usize,
+        /// The operator limit.
+        limit: usize,
+    },
     /// The model is inconsistent (an id out of range, a wrong arity): a front-end bug.
     BadModel(String),
     /// A limit of the options (time, memory, cancellation) stopped grounding after `ops`
     /// operators.
-    Limit { limit: Limit, ops: usize },
+    Limit {
+        /// Which limit.
+        limit: Limit,
+        /// Operators instantiated when grounding stopped.
+        ops: usize,
+    },
 }
 
 impl fmt::Display for GroundError {
@@ -50,26 +61,6 @@ impl std::error::Error for GroundError {}
 
 /// Default bound on the number of grounded operators.
 pub const MAX_OPS: usize = 5_000_000;
-
-/// Grounds with the default operator limit and the default memory budget.
-pub fn ground(program: &Program) -> Result<Task, GroundError> {
-    ground_with(program, &Options::default())
-}
-
-/// Grounds under the limits of `opts`: its clock and timeout, cancellation, and its memory
-/// budget, against which the operator table is sized as it grows.
-/// With `auto` or `ff` and no `optimal`, a problem of many independent goal groups is first
-/// grounded group by group (`partial.rs`), and whole when that task has no plan FF finds.
-pub fn ground_with(program: &Program, opts: &Options) -> Result<Task, GroundError> {
-    let budget = Budget::new(opts);
-    if matches!(opts.engine, Engine::Auto | Engine::Ff)
-        && !opts.optimal
-        && let Some(task) = crate::partial::ground(program, opts, &budget)?
-    {
-        return Ok(task);
-    }
-    ground_within(program, MAX_OPS, &budget)
-}
 
 /// The program without the `derive` rules of predicates no goal can need (borrowed when
 /// every rule is needed). A predicate is needed when a goal names it, or a precondition
@@ -134,7 +125,7 @@ pub(crate) fn fluent_preds(program: &Program) -> Vec<bool> {
     fluent
 }
 
-/// Grounds, stopping with `TooLarge` past `max_ops` operators.
+/// Grounds whole, stopping with `TooLarge` past `max_ops` operators.
 pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, GroundError> {
     ground_within(program, max_ops, &Budget::new(&Options::default()))
 }
@@ -280,7 +271,11 @@ pub(crate) enum Scope {
     },
 }
 
-fn ground_within(program: &Program, max_ops: usize, budget: &Budget) -> Result<Task, GroundError> {
+pub(crate) fn ground_within(
+    program: &Program,
+    max_ops: usize,
+    budget: &Budget,
+) -> Result<Task, GroundError> {
     ground_scoped(program, max_ops, budget, Scope::Full)
 }
 

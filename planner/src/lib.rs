@@ -3,6 +3,7 @@
 //! `solve` is the one door to the engines, which are private; the vocabulary sits below them.
 //! It never sees syntax trees, Rhai or physics, and does no IO.
 
+#![warn(missing_docs)]
 #![deny(clippy::unwrap_used, clippy::expect_used)]
 
 mod agenda;
@@ -16,6 +17,7 @@ pub(crate) mod fxhash;
 mod graph;
 mod graphplan;
 mod ground;
+mod grounding;
 mod join;
 mod landmarks;
 pub mod numeric;
@@ -34,7 +36,8 @@ mod vocab;
 pub use explain::{
     describe_fact, limit_progress, outcome_diagnostic, render_plan, render_stats, render_why,
 };
-pub use ground::{GroundError, MAX_OPS, ground, ground_with, ground_with_limit};
+pub use ground::{GroundError, MAX_OPS, ground_with_limit};
+pub use grounding::{ground, ground_with};
 pub use solve::{ENGINES, solve};
 pub use task::{Fact, FactId, OpId, Operator, Plan, Task};
 pub use validate::{PlanFault, validate};

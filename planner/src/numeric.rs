@@ -32,6 +32,7 @@ pub struct NumCheck {
 }
 
 impl NumCheck {
+    /// The checker for `program`'s actions, over its objects' attributes.
     pub fn new(program: &Program) -> NumCheck {
         NumCheck {
             table: AttrTable::new(program),
@@ -51,7 +52,9 @@ impl NumCheck {
 /// that never changes): the sentence, and the objects it is about with a label each.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StaticReason {
+    /// The reason in one sentence (`render_why` appends it to the "no plan" line).
     pub text: String,
+    /// Spans of the objects' declarations it is about, each with its label.
     pub at: Vec<(lang::Span, String)>,
 }
 

@@ -7,26 +7,16 @@
 //! (objects linked by initial facts not through a hub, such as one frame's four fasteners),
 //! each spare cluster given to one group. The union of the runs is a task whose plans are plans
 //! of the problem (its operators are the problem's, with the same preconditions and effects);
-//! `ground_with` keeps it only when FF's goal agenda finds a plan on it, and `solve` draws no bound or proof
-//! from it (`Task::partial`). Knows no search.
+//! `ground_with` (`grounding.rs`) keeps it only when FF's goal agenda finds a plan on it, and
+//! `solve` draws no bound or proof from it (`Task::partial`). This module is the analysis only
+//! (goal groups, hubs, clusters, the runs); the grounder (`ground.rs`) grounds the runs. Knows
+//! no search and no grounding.
 
-use crate::budget::Budget;
-use crate::ground::{GroundError, MAX_OPS, Scope, ground_scoped};
-use crate::task::Task;
-use crate::vocab::{Limit, Options};
 use lang::model::{ObjectId, Program};
 
 /// Fewer independent goal groups than this are grounded whole (their grounding is small
 /// enough, and only a whole task gives bounds and proofs).
 pub const MIN_GROUPS: usize = 64;
-
-/// Search nodes the check that a partial task has a plan may spend: at least this many, and
-/// this many per operator (frames-2500's 80,000 operators need some 25,000).
-const CHECK_NODES: u64 = 5_000;
-const CHECK_NODES_PER_OP: u64 = 1;
-
-/// Spare clusters per goal group, tried in turn before the whole grounding.
-const SPARES: [usize; 3] = [1, 2, 4];
 
 /// One run of the grounder: the objects it may bind, its goals and its initial fluent facts.
 pub(crate) struct Run {
@@ -65,7 +55,7 @@ fn union(p: &mut [usize], a: usize, b: usize) {
 }
 
 /// Indices of the fluent goal literals, grouped by shared objects, in goal order.
-fn goal_groups(program: &Program, fluent: &[bool]) -> Vec<Vec<usize>> {
+pub(crate) fn goal_groups(program: &Program, fluent: &[bool]) -> Vec<Vec<usize>> {
     let goals = &program.problem.goal;
     let mut parent: Vec<usize> = (0..goals.len()).collect();
     let mut owner: crate::fxhash::FxHashMap<ObjectId, usize> = Default::default();
@@ -242,48 +232,4 @@ pub(crate) fn runs(program: &Program, fluent: &[bool], spare: usize) -> Option<V
         });
     }
     Some(out)
-}
-
-/// The partial task of `program`, when it decomposes and FF finds a plan on it; `None` to
-/// ground whole. Time and cancellation stop it as they stop grounding.
-pub(crate) fn ground(
-    program: &Program,
-    opts: &Options,
-    budget: &Budget,
-) -> Result<Option<Task>, GroundError> {
-    let fluent = crate::ground::fluent_preds(program);
-    if goal_groups(program, &fluent).len() < MIN_GROUPS {
-        return Ok(None);
-    }
-    for spare in SPARES {
-        let task = match ground_scoped(program, MAX_OPS, budget, Scope::Partial { spare }) {
-            Ok(t) => t,
-            Err(GroundError::Limit {
-                limit: limit @ (Limit::Time { .. } | Limit::Cancelled),
-                ops,
-            }) => return Err(GroundError::Limit { limit, ops }),
-            // Does not decompose, or too large: the whole grounding says what it can.
-            Err(_) => return Ok(None),
-        };
-        let mut whole = Budget::new(opts);
-        whole.base_bytes = task.bytes();
-        // A partial task without a plan could have a large state space: the check is bounded
-        // by counted work (the same on every machine), then the next try.
-        let check = whole
-            .with_work(CHECK_NODES.max(CHECK_NODES_PER_OP.saturating_mul(task.ops.len() as u64)));
-        // The goal agenda (FF's own first try) must answer: a partial task is only worth
-        // keeping when its groups plan one by one.
-        match crate::agenda::plan_by_groups(&task, &check) {
-            Ok(Some(_)) => return Ok(Some(task)),
-            Err(limit @ (Limit::Time { .. } | Limit::Cancelled)) => {
-                return Err(GroundError::Limit {
-                    limit,
-                    ops: task.ops.len(),
-                });
-            }
-            // A group without a plan among its operators, or out of work: the next try.
-            Ok(None) | Err(_) => {}
-        }
-    }
-    Ok(None)
 }

@@ -13,12 +13,14 @@ pub struct FactId(pub u32);
 pub struct OpId(pub u32);
 
 impl FactId {
+    /// The index, for slicing `Task::facts` and per-fact tables.
     pub fn idx(self) -> usize {
         self.0 as usize
     }
 }
 
 impl OpId {
+    /// The index, for slicing `Task::ops` and per-operator tables.
     pub fn idx(self) -> usize {
         self.0 as usize
     }
@@ -28,8 +30,11 @@ impl OpId {
 /// precondition or goal `!pred(args)` into positive STRIPS.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Fact {
+    /// The predicate, in the program's domain.
     pub pred: PredId,
+    /// One object per predicate parameter.
     pub args: Vec<ObjectId>,
+    /// This is the complement fact `!pred(args)`, true exactly when `pred(args)` is false.
     pub negated: bool,
 }
 
@@ -40,18 +45,27 @@ pub struct Operator {
     pub action: ActionId,
     /// One object per schema parameter, in parameter order.
     pub args: Vec<ObjectId>,
+    /// Facts that must hold before it (complement facts for negative preconditions), in the
+    /// schema's order.
     pub pre: Vec<FactId>,
+    /// Facts it makes true.
     pub add: Vec<FactId>,
+    /// Facts it makes false; none of them is also in `add`.
     pub del: Vec<FactId>,
     /// Objects bound to `uses` parameters: two operators sharing one are mutex.
     pub resources: Vec<ObjectId>,
 }
 
+/// A grounded STRIPS task: what every engine searches, `validate` checks and `explain` names.
 #[derive(Clone, Debug)]
 pub struct Task {
+    /// The interned facts; a `FactId` indexes here.
     pub facts: Vec<Fact>,
+    /// The operators; an `OpId` indexes here.
     pub ops: Vec<Operator>,
+    /// The facts true in the initial state (every other fact is false there).
     pub init: Vec<FactId>,
+    /// The facts that must all hold at the end of a plan.
     pub goal: Vec<FactId>,
     /// For each `goal` entry, the index of the goal literal in `Program::problem.goal` it came
     /// from (so explanations can point at its span). Empty for hand-built tasks.
@@ -63,10 +77,12 @@ pub struct Task {
 }
 
 impl Task {
+    /// The fact `id` names (panics on an id not of this task).
     pub fn fact(&self, id: FactId) -> &Fact {
         &self.facts[id.idx()]
     }
 
+    /// The operator `id` names (panics on an id not of this task).
     pub fn op(&self, id: OpId) -> &Operator {
         &self.ops[id.idx()]
     }
@@ -101,6 +117,7 @@ impl Operator {
 /// A parallel plan: each step is a set of pairwise non-mutex operators, in a fixed order.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct Plan {
+    /// The parallel steps, first to last.
     pub steps: Vec<Vec<OpId>>,
 }
 
@@ -110,6 +127,7 @@ impl Plan {
         self.steps.iter().flatten().copied().collect()
     }
 
+    /// The number of operators over all steps.
     pub fn n_actions(&self) -> usize {
         self.steps.iter().map(Vec::len).sum()
     }

@@ -11,11 +11,43 @@ use std::fmt;
 /// The first thing wrong with a plan.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PlanFault {
-    UnknownOp { step: usize, op: OpId },
-    Repeated { step: usize, op: OpId },
-    Conflict { step: usize, a: OpId, b: OpId },
-    Precondition { step: usize, op: OpId, fact: FactId },
-    GoalUnmet { fact: FactId },
+    /// An operator id that is not the task's.
+    UnknownOp {
+        /// The step, counted from 0.
+        step: usize,
+        /// The unknown id.
+        op: OpId,
+    },
+    /// An operator twice in one step.
+    Repeated {
+        /// The step, counted from 0.
+        step: usize,
+        /// The operator.
+        op: OpId,
+    },
+    /// Two operators of one step that may not share it (`Task::conflicts`).
+    Conflict {
+        /// The step, counted from 0.
+        step: usize,
+        /// The first of the two.
+        a: OpId,
+        /// The second of the two.
+        b: OpId,
+    },
+    /// A precondition that does not hold before its operator's step.
+    Precondition {
+        /// The step, counted from 0.
+        step: usize,
+        /// The operator.
+        op: OpId,
+        /// The precondition that is false.
+        fact: FactId,
+    },
+    /// A goal fact false at the end of the plan.
+    GoalUnmet {
+        /// The goal fact.
+        fact: FactId,
+    },
 }
 
 impl fmt::Display for PlanFault {

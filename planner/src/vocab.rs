@@ -13,7 +13,10 @@ pub enum Engine {
     /// FF with packing, the lower bound, then step-optimal search within a work budget.
     #[default]
     Auto,
+    /// Graphplan (Blum & Furst): the planning graph and its backward search; step-optimal.
     Graphplan,
+    /// FF (Hoffmann & Nebel): the goal agenda, enforced hill climbing and best-first search on
+    /// the relaxed-plan heuristic; fast, not optimal.
     Ff,
     /// Breadth-first search over states: the reference, for tiny problems.
     Bfs,
@@ -22,6 +25,7 @@ pub enum Engine {
 }
 
 impl Engine {
+    /// The engine's name on the command line (`--engine NAME`) and in the statistics.
     pub fn name(self) -> &'static str {
         match self {
             Engine::Auto => "auto",
@@ -40,14 +44,18 @@ pub const DEFAULT_MAX_MEMORY_MB: usize = 4096;
 /// Upper bound on `--timeout` seconds: any deadline up to this is representable.
 pub const MAX_TIMEOUT_SECS: f64 = 1.0e9;
 
+/// What a solve (and the grounding before it) runs under: the engine, optimality, and the
+/// limits of time, steps, memory, cancellation and counted work.
 #[derive(Clone, Debug, Default)]
 pub struct Options {
+    /// Which search answers.
     pub engine: Engine,
     /// The plan must have the fewest parallel steps, proven.
     pub optimal: bool,
     /// Wall time from `clock`'s origin (grounding included when grounding runs under these
     /// options).
     pub timeout: Option<Duration>,
+    /// No plan of more parallel steps is returned (`Limit::Steps` instead); `None`: no limit.
     pub max_steps: Option<usize>,
     /// Memory budget for the structures that grow with the task; `None`:
     /// [`DEFAULT_MAX_MEMORY_MB`].
@@ -89,6 +97,7 @@ impl Default for WorkBudgets {
 }
 
 impl Options {
+    /// The memory budget in bytes: `max_memory_mb`, or the default, in MiB.
     pub fn memory_budget_bytes(&self) -> usize {
         self.max_memory_mb
             .unwrap_or(DEFAULT_MAX_MEMORY_MB)
@@ -139,7 +148,10 @@ pub enum Structure {
     /// The grounded operator table.
     Operators,
     /// The planning graph's fact-mutex matrices, when building fact level `level`.
-    PlanningGraph { level: usize },
+    PlanningGraph {
+        /// The fact level being built.
+        level: usize,
+    },
     /// Graphplan's memo of failing goal sets.
     Memo,
     /// States stored by a forward search (FF's best-first search, BFS).
@@ -153,6 +165,7 @@ pub enum Structure {
 }
 
 impl Structure {
+    /// The structure for people, as in "the planning graph would take 5.0 GiB".
     pub fn name(self) -> &'static str {
         match self {
             Structure::Operators => "the grounded operator table",
@@ -171,20 +184,28 @@ impl Structure {
 pub enum Limit {
     /// The `timeout` passed.
     Time {
+        /// The timeout that passed.
         timeout: Duration,
     },
+    /// No plan within `max` parallel steps (`Options::max_steps`).
     Steps {
+        /// The step limit.
         max: usize,
     },
     /// `what` would have needed `needed` bytes in all; the budget is `budget` bytes.
     Memory {
+        /// The memory budget, in bytes.
         budget: usize,
+        /// What `what` would have taken, in bytes.
         needed: usize,
+        /// The structure that would not fit.
         what: Structure,
     },
+    /// `Options::cancel` was set.
     Cancelled,
     /// An engine spent its budget of work (`auto`'s hand-over; not a user limit).
     Work {
+        /// The budget spent, in search nodes.
         nodes: u64,
     },
     /// An engine produced a plan that failed validation (a bug); the plan was withheld.
@@ -195,14 +216,30 @@ pub enum Limit {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Why {
     /// No sequence of actions can ever make these goal facts true (even ignoring deletes).
-    Unreachable { goals: Vec<FactId> },
+    Unreachable {
+        /// The unreachable goal facts.
+        goals: Vec<FactId>,
+    },
     /// These goal pairs stay mutually exclusive in the planning graph after it levels off.
-    Mutex { pairs: Vec<(FactId, FactId)> },
+    Mutex {
+        /// The mutually exclusive goal pairs.
+        pairs: Vec<(FactId, FactId)>,
+    },
     /// The graph levelled off and the memo of failing goal sets stopped growing (Blum & Furst):
     /// these goals cannot hold together. `goals` is a minimal failing subset when found.
-    Memo { goals: Vec<FactId>, level: usize },
+    Memo {
+        /// The goals that fail together.
+        goals: Vec<FactId>,
+        /// The level at which the memo stopped changing.
+        level: usize,
+    },
     /// Every reachable state was explored and none satisfies these goals.
-    Exhausted { goals: Vec<FactId>, states: usize },
+    Exhausted {
+        /// The goals no reachable state satisfies.
+        goals: Vec<FactId>,
+        /// The number of reachable states explored.
+        states: usize,
+    },
 }
 
 /// Where a lower bound on the number of steps comes from.
@@ -221,6 +258,7 @@ pub enum BoundSource {
 }
 
 impl BoundSource {
+    /// The source for people, as in "lower 4 (resource landmarks)".
     pub fn name(self) -> &'static str {
         match self {
             BoundSource::Trivial => "trivial",
@@ -236,6 +274,7 @@ impl BoundSource {
 pub struct Bounds {
     /// No plan has fewer steps than this.
     pub lower: usize,
+    /// Where `lower` comes from.
     pub source: BoundSource,
     /// A plan with this many steps exists (the one returned), when one was found.
     pub upper: Option<usize>,
@@ -259,10 +298,13 @@ impl Bounds {
 /// Figures for the statistics line and the benchmarks.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Stats {
+    /// Facts of the grounded task.
     pub facts: usize,
+    /// Operators of the grounded task (or grounded so far, when grounding stopped).
     pub ops: usize,
     /// Planning-graph fact levels built.
     pub levels: usize,
+    /// The level at which the planning graph stopped changing, when it did.
     pub level_off: Option<usize>,
     /// Fact mutex pairs at the last level built.
     pub mutex_pairs: usize,
@@ -270,8 +312,11 @@ pub struct Stats {
     pub bounds: Bounds,
     /// Search nodes (goal sets or states expanded).
     pub nodes: u64,
+    /// Graphplan's look-ups that found a goal set in the memo of failing ones.
     pub memo_hits: u64,
+    /// Goal sets in Graphplan's memo at the end.
     pub memo_size: usize,
+    /// Bytes of the planning graph at the end.
     pub graph_bytes: usize,
     /// The largest size checked against the memory budget, in bytes.
     pub peak_bytes: usize,
@@ -282,35 +327,50 @@ pub struct Stats {
 }
 
 impl Stats {
+    /// Records phase `name` as having taken the time since `since`.
     pub fn phase(&mut self, name: &str, since: Instant) {
         self.phases.push((name.to_string(), since.elapsed()));
     }
 
+    /// The time of all phases recorded.
     pub fn total_time(&self) -> Duration {
         self.phases.iter().map(|p| p.1).sum()
     }
 }
 
+/// What a solve ends with: a validated plan, a proof there is none, or the limit that stopped
+/// it; each with the statistics.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Outcome {
+    /// A plan, validated against the task.
     Solved {
+        /// The plan.
         plan: Plan,
+        /// The engine whose plan it is.
         engine: Engine,
         /// The step count is proven minimal: exactly when `stats.bounds` meet.
         optimal: bool,
+        /// The figures of the solve.
         stats: Stats,
     },
+    /// A proof that there is no plan.
     Unsolvable {
+        /// The proof, with the goals it is about.
         why: Why,
+        /// The figures of the solve.
         stats: Stats,
     },
+    /// A limit stopped the solve before it had a plan or a proof.
     LimitReached {
+        /// Which limit.
         limit: Limit,
+        /// The figures of the solve so far.
         stats: Stats,
     },
 }
 
 impl Outcome {
+    /// The statistics, whatever the outcome.
     pub fn stats(&self) -> &Stats {
         match self {
             Outcome::Solved { stats, .. }
@@ -319,6 +379,7 @@ impl Outcome {
         }
     }
 
+    /// The plan, when solved.
     pub fn plan(&self) -> Option<&Plan> {
         match self {
             Outcome::Solved { plan, .. } => Some(plan),
@@ -326,6 +387,7 @@ impl Outcome {
         }
     }
 
+    /// The bounds on the fewest steps, whatever the outcome.
     pub fn bounds(&self) -> Bounds {
         self.stats().bounds
     }

@@ -13,14 +13,18 @@ pub const DIST_SLACK: f64 = 3.0;
 /// A fastener on the table plan: the centre of its clamp and the direction of the tube it holds.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Clamp {
+    /// The clamp's centre on the table plan, mm.
     pub at: [f64; 2],
+    /// The direction of the clamped tube's axis, degrees counterclockwise from +x.
     pub angle_deg: f64,
 }
 
 /// A tube's size.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TubeSize {
+    /// Length along the axis, mm.
     pub length: f64,
+    /// Outer diameter, mm.
     pub diameter: f64,
 }
 
@@ -120,16 +124,22 @@ pub fn butt(fa: Clamp, a: TubeSize, fb: Clamp, b: TubeSize) -> bool {
 /// A joint two tubes form.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Joint {
+    /// Parallel axes on one line, ends touching (`butt`).
     Butt,
+    /// Square axes meeting end to end (`corner90`).
     Corner90,
+    /// Square axes, one tube's end against the other's side clear of its ends (`tee`).
     Tee,
 }
 
 /// A tube's axis in space: from end `p0` to end `p1`, and its radius.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
+    /// One end of the axis, mm.
     pub p0: [f64; 3],
+    /// The other end of the axis, mm.
     pub p1: [f64; 3],
+    /// The tube's radius, mm.
     pub radius: f64,
 }
 
@@ -151,6 +161,7 @@ fn unit3(a: [f64; 3]) -> [f64; 3] {
 }
 
 impl Segment {
+    /// The axis's length, mm.
     pub fn length(&self) -> f64 {
         norm3(sub3(self.p1, self.p0))
     }
@@ -163,10 +174,13 @@ pub struct Meeting {
     pub angle_deg: f64,
     /// Distance between the closest points of the axes, mm.
     pub distance: f64,
-    /// Where the closest points fall along each segment, 0..1.
+    /// Where the closest point on the first segment falls along it, 0..1 (0 at `p0`).
     pub s: f64,
+    /// Where the closest point on the second segment falls along it, 0..1 (0 at `p0`).
     pub t: f64,
+    /// The closest point on the first segment's axis.
     pub point_a: [f64; 3],
+    /// The closest point on the second segment's axis.
     pub point_b: [f64; 3],
 }
 

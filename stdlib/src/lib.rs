@@ -11,7 +11,6 @@ pub mod catalogue;
 pub mod check;
 pub mod codes;
 pub mod engine;
-#[allow(missing_docs)] // documented by its owner after the numeric PDDL work lands
 pub mod geometry;
 pub mod lower;
 pub mod model_scene;

@@ -76,6 +76,8 @@ impl Names {
         line
     }
 
+    /// The names for `p`: each type, predicate, action and object made a valid PDDL name,
+    /// distinct from the others of its kind (`_2`, `_3`, … on a clash).
     pub fn new(p: &Program) -> Names {
         let d = &p.domain;
         let mut types = Vec::new();

@@ -25,8 +25,11 @@ pub(crate) trait Sink {
 /// Counts what a formula would take, allocating nothing per clause.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Size {
+    /// Variables.
     pub vars: usize,
+    /// Clauses.
     pub clauses: usize,
+    /// Literals over all clauses.
     pub lits: usize,
 }
 
