@@ -5,7 +5,7 @@
 use crate::task::{FactId, Plan, Task};
 use crate::vocab::{Limit, Stats, Structure, Why};
 use lang::Diagnostic;
-use lang::model::Program;
+use lang::model::{Condition, PredId, Program};
 
 /// `pred(a, b)`, or `!pred(a, b)` for a complement fact.
 pub fn describe_fact(program: &Program, task: &Task, f: FactId) -> String {
@@ -160,15 +160,97 @@ pub fn outcome_diagnostic(program: &Program, task: &Task, why: &Why) -> Diagnost
         }
     }
     let hint = match why {
-        Why::Unreachable { .. } => {
-            "check the init facts the actions need (fixture relations such as corner90_at, reach) and the goal's spelling"
-        }
+        Why::Unreachable { goals } => unreachable_hint(program, task, goals),
         Why::Mutex { .. } | Why::Memo { .. } => {
             "drop one of these goals, or add the objects or relations that would let them coexist"
+                .to_string()
         }
-        Why::Exhausted { .. } => "drop a goal or add what the actions need",
+        Why::Exhausted { .. } => "drop a goal or add what the actions need".to_string(),
     };
     d.with_hint(hint)
+}
+
+/// How many static predicates the hint for unreachable goals names.
+const HINT_PREDS: usize = 3;
+
+/// The hint for unreachable goals: check the initial facts of the static predicates on the
+/// way to them (`static_preds`, the first `HINT_PREDS`), and the goal's spelling.
+fn unreachable_hint(program: &Program, task: &Task, goals: &[FactId]) -> String {
+    let preds = static_preds(program, task, goals);
+    let names: Vec<&str> = preds
+        .iter()
+        .take(HINT_PREDS)
+        .filter_map(|p| program.domain.preds.get(p.idx()))
+        .map(|p| p.name.as_str())
+        .collect();
+    if names.is_empty() {
+        return "check the init facts the actions need and the goal's spelling".to_string();
+    }
+    let such_as = if preds.len() > names.len() {
+        "such as "
+    } else {
+        ""
+    };
+    format!(
+        "check the init facts the actions need and no action adds ({such_as}{}) and the goal's spelling",
+        names.join(", ")
+    )
+}
+
+/// The static predicates (no action adds or deletes them: only the initial facts and `derive`
+/// rules make them true) between the actions and the unreachable `goals`, in declaration order:
+/// the goals' own, and those in a precondition of an action that could lead to a goal (one that
+/// changes a goal's predicate, or a precondition's of such an action, and so on back).
+fn static_preds(program: &Program, task: &Task, goals: &[FactId]) -> Vec<PredId> {
+    let dom = &program.domain;
+    let mut changes = vec![false; dom.preds.len()];
+    for a in &dom.actions {
+        for e in &a.eff {
+            if let Some(c) = changes.get_mut(e.atom.pred.idx()) {
+                *c = true;
+            }
+        }
+    }
+    let mut needed = vec![false; dom.preds.len()];
+    for &g in goals {
+        if let Some(f) = task.facts.get(g.idx())
+            && let Some(n) = needed.get_mut(f.pred.idx())
+        {
+            *n = true;
+        }
+    }
+    let mut leads = vec![false; dom.actions.len()];
+    loop {
+        let mut grew = false;
+        for (a, lead) in dom.actions.iter().zip(leads.iter_mut()) {
+            let changes_needed = a
+                .eff
+                .iter()
+                .any(|e| needed.get(e.atom.pred.idx()).copied().unwrap_or(false));
+            if *lead || !changes_needed {
+                continue;
+            }
+            *lead = true;
+            grew = true;
+            for c in &a.pre {
+                if let Condition::Lit(l) = c
+                    && let Some(n) = needed.get_mut(l.atom.pred.idx())
+                {
+                    *n = true;
+                }
+            }
+        }
+        if !grew {
+            break;
+        }
+    }
+    needed
+        .iter()
+        .zip(&changes)
+        .enumerate()
+        .filter(|&(_, (&n, &c))| n && !c)
+        .map(|(p, _)| PredId(p as u32))
+        .collect()
 }
 
 /// The statistics as `key value` lines.
@@ -283,5 +365,103 @@ pub fn limit_progress(limit: &Limit, stats: &Stats) -> String {
         what
     } else {
         format!("{what}; so far: {}", got.join(", "))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn compile(text: &str) -> Program {
+        let mut db = lang::SourceDb::new();
+        let file = db.add("t.asm", text);
+        let compiled = lang::compile(&mut db, file, &[]);
+        match compiled.program {
+            Some(p) => p,
+            None => panic!(
+                "does not compile: {}",
+                lang::render_text(&db, &compiled.diagnostics, false)
+            ),
+        }
+    }
+
+    /// The hint of the "no plan" diagnostic for `text`, which must have unreachable goals.
+    fn unreachable_hint_of(text: &str) -> String {
+        let program = compile(text);
+        let task = crate::ground(&program).unwrap_or_else(|e| panic!("{e}"));
+        match crate::solve(&task, &crate::Options::default()) {
+            crate::Outcome::Unsolvable {
+                why: why @ Why::Unreachable { .. },
+                ..
+            } => outcome_diagnostic(&program, &task, &why)
+                .hint
+                .unwrap_or_default(),
+            other @ (crate::Outcome::Solved { .. }
+            | crate::Outcome::Unsolvable { .. }
+            | crate::Outcome::LimitReached { .. }) => {
+                panic!("expected unreachable goals, got {other:?}")
+            }
+        }
+    }
+
+    /// A kitchen, no welding: serving needs a recipe the cook knows and a pan, neither of which
+    /// any action gives; `washed` changes, so it is not named.
+    const KITCHEN: &str = "domain kitchen {
+        type cook, dish;
+        pred washed(dish);
+        pred knows(cook, dish);
+        pred has_pan(cook);
+        pred served(dish);
+        action Wash(c: cook, d: dish) { pre has_pan(c); eff washed(d); }
+        action Serve(c: cook, d: dish) { pre washed(d), knows(c, d), has_pan(c); eff served(d); }
+    }
+    problem dinner: kitchen {
+        objects { ann: cook; soup: dish; }
+        init { has_pan(ann); }
+        goal { served(soup); }
+    }";
+
+    #[test]
+    fn the_unreachable_hint_names_the_tasks_own_static_predicates() {
+        assert_eq!(
+            unreachable_hint_of(KITCHEN),
+            "check the init facts the actions need and no action adds (knows, has_pan) and the goal's spelling"
+        );
+    }
+
+    #[test]
+    fn the_unreachable_hint_names_three_static_predicates_at_most() {
+        let text = KITCHEN
+            .replace(
+                "pred served(dish);",
+                "pred served(dish);\n pred hungry(cook);\n pred open(cook);",
+            )
+            .replace(
+                "has_pan(c); eff served",
+                "has_pan(c), hungry(c), open(c); eff served",
+            );
+        assert_eq!(
+            unreachable_hint_of(&text),
+            "check the init facts the actions need and no action adds (such as knows, has_pan, hungry) and the goal's spelling"
+        );
+    }
+
+    #[test]
+    fn the_unreachable_hint_is_generic_without_static_predicates() {
+        // Cooking needs a raw dish; nothing makes one, but `raw` changes (cooking uses it up).
+        let text = "domain kitchen {
+            type dish;
+            pred raw(dish);
+            pred cooked(dish);
+            action Cook(d: dish) { pre raw(d); eff !raw(d), cooked(d); }
+        }
+        problem dinner: kitchen {
+            objects { soup: dish; }
+            goal { cooked(soup); }
+        }";
+        assert_eq!(
+            unreachable_hint_of(text),
+            "check the init facts the actions need and the goal's spelling"
+        );
     }
 }
