@@ -11,40 +11,18 @@ use crate::diagnostic::Diagnostic;
 use crate::eval::{AttrTable, Names, RuleEval};
 use crate::model::{self, AttrId, Expr, ObjectId, PredId, Term, TypeId};
 use crate::prelude::{AttrRule, AttrShape};
-use crate::span::Span;
 
 use super::Ctx;
-use super::domain::{CheckedDomain, argument_type_mismatch};
+use super::domain::{CheckedDomain, PendingRule, argument_type_mismatch, parameter_twice};
 use super::expr::{ExprChecker, Scope, Shapes};
-
-/// A rule whose head checked; its conditions wait for the problem.
-#[derive(Clone, Debug)]
-pub(crate) struct PendingRule {
-    pub pred: PredId,
-    pub params: Vec<model::Param>,
-    pub head: usize,
-    pub conds: Vec<ast::Expr>,
-    pub span: Span,
-}
 
 pub(crate) fn check_derive(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain, d: &ast::DeriveDecl) {
     let mut params: Vec<model::Param> = Vec::new();
     for p in d.params.iter().chain(&d.extra) {
         if let Some(first) = params.iter().find(|q| q.name == p.name.name) {
             let first_span = first.span;
-            ctx.error(
-                Diagnostic::error(
-                    "E0210",
-                    format!(
-                        "parameter `{}` of `derive {}` is declared twice",
-                        p.name.name, d.pred.name
-                    ),
-                    p.name.span,
-                )
-                .with_label("declared again here")
-                .with_secondary(first_span, "first declared here")
-                .with_hint("give each parameter its own name"),
-            );
+            let owner = format!("`derive {}`", d.pred.name);
+            ctx.error(parameter_twice(p, &owner, first_span));
             return;
         }
         let ty = checked.resolve_type(ctx, &p.ty);
