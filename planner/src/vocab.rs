@@ -230,7 +230,7 @@ pub enum Why {
     Memo {
         /// The goals that fail together.
         goals: Vec<FactId>,
-        /// The level at which the memo stopped changing.
+        /// The level at which the planning graph levelled off.
         level: usize,
     },
     /// Every reachable state was explored and none satisfies these goals.
