@@ -435,6 +435,18 @@ pub struct Problem {
 }
 
 impl Domain {
+    /// Which predicates some action's effect changes, by `PredId` index; the others are static
+    /// (only the initial facts and `derive` rules make them true).
+    pub fn changing_preds(&self) -> Vec<bool> {
+        let mut changing = vec![false; self.preds.len()];
+        for e in self.actions.iter().flat_map(|a| &a.eff) {
+            if let Some(c) = changing.get_mut(e.atom.pred.idx()) {
+                *c = true;
+            }
+        }
+        changing
+    }
+
     /// The type with id `id`.
     pub fn ty(&self, id: TypeId) -> &Type {
         &self.types[id.idx()]

@@ -204,14 +204,7 @@ fn unreachable_hint(program: &Program, task: &Task, goals: &[FactId]) -> String 
 /// changes a goal's predicate, or a precondition's of such an action, and so on back).
 fn static_preds(program: &Program, task: &Task, goals: &[FactId]) -> Vec<PredId> {
     let dom = &program.domain;
-    let mut changes = vec![false; dom.preds.len()];
-    for a in &dom.actions {
-        for e in &a.eff {
-            if let Some(c) = changes.get_mut(e.atom.pred.idx()) {
-                *c = true;
-            }
-        }
-    }
+    let changes = dom.changing_preds();
     let mut needed = vec![false; dom.preds.len()];
     for &g in goals {
         if let Some(f) = task.facts.get(g.idx())

@@ -112,19 +112,6 @@ fn rules_needed(program: &Program) -> std::borrow::Cow<'_, Program> {
     std::borrow::Cow::Owned(pruned)
 }
 
-/// Which predicates some action changes.
-pub(crate) fn fluent_preds(program: &Program) -> Vec<bool> {
-    let mut fluent = vec![false; program.domain.preds.len()];
-    for a in &program.domain.actions {
-        for e in &a.eff {
-            if let Some(f) = fluent.get_mut(e.atom.pred.idx()) {
-                *f = true;
-            }
-        }
-    }
-    fluent
-}
-
 /// Grounds whole, stopping with `TooLarge` past `max_ops` operators.
 pub fn ground_with_limit(program: &Program, max_ops: usize) -> Result<Task, GroundError> {
     ground_within(program, max_ops, &Budget::new(&Options::default()))
@@ -301,13 +288,10 @@ pub(crate) fn ground_scoped(
     let n_preds = dom.preds.len();
 
     // Which predicates can change, which are only ever goals, which appear negated.
-    let mut fluent = vec![false; n_preds];
+    let fluent = dom.changing_preds();
     let mut in_pre = vec![false; n_preds];
     let mut negated_somewhere = vec![false; n_preds];
     for a in &dom.actions {
-        for e in &a.eff {
-            fluent[e.atom.pred.idx()] = true;
-        }
         for c in &a.pre {
             if let Condition::Lit(l) = c {
                 in_pre[l.atom.pred.idx()] = true;

@@ -4,7 +4,7 @@
 //! `ground` and `partial`, so that neither needs the other's caller.
 
 use crate::budget::Budget;
-use crate::ground::{GroundError, MAX_OPS, Scope, fluent_preds, ground_scoped, ground_within};
+use crate::ground::{GroundError, MAX_OPS, Scope, ground_scoped, ground_within};
 use crate::task::Task;
 use crate::vocab::{Engine, Limit, Options};
 use lang::model::Program;
@@ -44,7 +44,7 @@ fn ground_partial(
     opts: &Options,
     budget: &Budget,
 ) -> Result<Option<Task>, GroundError> {
-    let fluent = fluent_preds(program);
+    let fluent = program.domain.changing_preds();
     if crate::partial::goal_groups(program, &fluent).len() < crate::partial::MIN_GROUPS {
         return Ok(None);
     }

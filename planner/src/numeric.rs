@@ -94,7 +94,7 @@ struct Explainer<'p> {
     /// Facts true in the initial state, derived ones included.
     init: HashSet<(u32, Vec<ObjectId>)>,
     /// Predicates some action adds or deletes.
-    changing: HashSet<u32>,
+    changing: Vec<bool>,
     facts: crate::fxhash::FxHashMap<(u32, Vec<ObjectId>), crate::task::FactId>,
     reach: crate::bits::BitSet,
     table: AttrTable,
@@ -120,12 +120,7 @@ impl<'p> Explainer<'p> {
             .iter()
             .map(|a| (a.pred.0, a.args.clone()))
             .collect();
-        let changing = program
-            .domain
-            .actions
-            .iter()
-            .flat_map(|a| a.eff.iter().map(|l| l.atom.pred.0))
-            .collect();
+        let changing = program.domain.changing_preds();
         let facts = task
             .facts
             .iter()
@@ -341,7 +336,7 @@ impl<'p> Explainer<'p> {
                 Condition::Lit(l) => {
                     let objs: Vec<ObjectId> = l.atom.args.iter().map(bind).collect();
                     let p = l.atom.pred;
-                    if self.changing.contains(&p.0) {
+                    if self.changing.get(p.idx()).copied().unwrap_or(false) {
                         if l.positive && !self.reachable(p.0, &objs) {
                             unreachable.push((p, objs));
                         }
