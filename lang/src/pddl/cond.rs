@@ -125,7 +125,7 @@ impl Reader {
     ) -> Option<Condition> {
         self.note_use(Feature::Equality, span);
         let [_, a, b] = items else {
-            self.error(codes::E0409, "`=` takes two arguments", span);
+            self.report(codes::E0409, "`=` takes two arguments", span);
             return None;
         };
         if a.list().is_some() || b.list().is_some() || a.word().is_some_and(is_number) {
@@ -147,7 +147,7 @@ impl Reader {
         let head = items.first()?;
         let (name, name_span) = self.plain_name(head, "a predicate name")?;
         let Some(&pred) = self.pred_ids.get(&name) else {
-            let d = self.error(
+            let d = self.report(
                 codes::E0408,
                 format!("unknown predicate `{name}`"),
                 name_span,
@@ -164,7 +164,7 @@ impl Reader {
                 args.len()
             );
             let decl = self.domain.pred(pred).span;
-            self.error(codes::E0409, msg, span)
+            self.report(codes::E0409, msg, span)
                 .secondary
                 .push(crate::diagnostic::Label {
                     span: decl,
@@ -201,7 +201,7 @@ impl Reader {
         let span = s.span();
         if w.starts_with('?') {
             let Some(params) = params else {
-                self.error(
+                self.report(
                     codes::E0410,
                     format!("`{w}` is a variable, but a goal or `:init` names objects"),
                     span,
@@ -215,7 +215,7 @@ impl Reader {
                 } else {
                     format!("parameters: {}", names.join(" "))
                 };
-                self.error(codes::E0410, format!("unknown variable `{w}`"), span)
+                self.report(codes::E0410, format!("unknown variable `{w}`"), span)
                     .hint = Some(hint);
                 return None;
             };
@@ -255,7 +255,7 @@ impl Reader {
                 "declare it in `(:objects …)`",
             )
         };
-        self.error(codes::E0411, msg, span).hint = Some(hint.to_string());
+        self.report(codes::E0411, msg, span).hint = Some(hint.to_string());
         None
     }
 
@@ -265,7 +265,7 @@ impl Reader {
             self.domain.ty(ty).name,
             self.domain.ty(want).name
         );
-        self.error(codes::E0413, msg, span);
+        self.report(codes::E0413, msg, span);
     }
 
     /// A conjunction of effects: literals; cost increments are dropped.
@@ -339,7 +339,7 @@ impl Reader {
         if is_total && !self.costs {
             self.costs = true;
             let span = items.get(1).map_or_else(Span::default, Sexp::span);
-            self.warning(
+            self.report(
                 codes::W0402,
                 "`total-cost` is ignored: plans are found as if every action cost the same",
                 span,

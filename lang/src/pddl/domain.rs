@@ -114,7 +114,7 @@ impl Reader {
             if cyclic {
                 let span = self.domain.types[i].span;
                 let name = self.domain.types[i].name.clone();
-                self.error(
+                self.report(
                     codes::E0415,
                     format!("type `{name}` is its own ancestor"),
                     span,
@@ -205,7 +205,7 @@ impl Reader {
                 Some("total-cost") => {
                     if !self.costs {
                         self.costs = true;
-                        self.warning(codes::W0402, "`total-cost` is ignored: plans are found as if every action cost the same", f.span())
+                        self.report(codes::W0402, "`total-cost` is ignored: plans are found as if every action cost the same", f.span())
                             .hint = Some("declare `:action-costs`; its effects and `:metric` are dropped".to_string());
                     }
                 }
@@ -222,7 +222,7 @@ impl Reader {
             .and_then(|n| self.plain_name(n, "an action name"))
         else {
             if items.len() < 2 {
-                self.error(codes::E0404, "an action needs a name", s.span());
+                self.report(codes::E0404, "an action needs a name", s.span());
             }
             return;
         };
@@ -253,7 +253,7 @@ impl Reader {
                         i += 2;
                     }
                     _ => {
-                        self.error(codes::E0404, format!("`{k}` needs a value"), key.span());
+                        self.report(codes::E0404, format!("`{k}` needs a value"), key.span());
                         i += 1;
                     }
                 },
@@ -288,7 +288,7 @@ impl Reader {
                 }
                 other => {
                     let msg = format!("unknown action field `{other}`");
-                    self.error(codes::E0404, msg, v.span()).hint = Some(
+                    self.report(codes::E0404, msg, v.span()).hint = Some(
                         "an action has `:parameters`, `:precondition` and `:effect`".to_string(),
                     );
                 }
@@ -340,7 +340,7 @@ impl Reader {
             .collect();
         for p in inside {
             let Some(vars) = p.text.strip_prefix("uses") else {
-                self.warning(
+                self.report(
                     codes::W0406,
                     "unknown `asmplan:` comment; it is ignored",
                     p.span,
@@ -352,7 +352,7 @@ impl Reader {
                     Some(i) if !action.uses.contains(&(i as u32)) => action.uses.push(i as u32),
                     Some(_) => {}
                     None => {
-                        self.error(
+                        self.report(
                             codes::E0410,
                             format!("`{var}` is not a parameter of this action"),
                             p.span,

@@ -208,7 +208,7 @@ impl Reader {
             return; // A cost function (`:action-costs`): ignored with its increments.
         }
         if params.len() != 1 {
-            let d = self.error(
+            let d = self.report(
                 codes::E0405,
                 format!(
                     "the numeric function `{name}` of {} arguments is not supported",
@@ -264,7 +264,7 @@ impl Reader {
             _ => CmpOp::Eq,
         };
         let [_, a, b] = items else {
-            self.error(codes::E0409, format!("`{head}` takes two arguments"), span);
+            self.report(codes::E0409, format!("`{head}` takes two arguments"), span);
             return;
         };
         let (Some(a), Some(b)) = (self.numeric_expr(a, params), self.numeric_expr(b, params))
@@ -318,7 +318,7 @@ impl Reader {
                     Some(Expr::Binary(op, Box::new(x), Box::new(y)))
                 }
                 _ => {
-                    self.error(
+                    self.report(
                         codes::E0409,
                         format!("`{head}` given {} arguments", args.len()),
                         s.span(),
@@ -328,7 +328,7 @@ impl Reader {
             };
         }
         let Some(&(attr, ty, decl)) = self.functions.get(head) else {
-            let d = self.error(
+            let d = self.report(
                 codes::E0404,
                 format!("`{head}` is not a numeric function of this domain"),
                 s.span(),
@@ -339,7 +339,7 @@ impl Reader {
             return None;
         };
         let [arg] = args else {
-            let d = self.error(
+            let d = self.report(
                 codes::E0409,
                 format!("`{head}` takes 1 argument, found {}", args.len()),
                 s.span(),
@@ -393,7 +393,7 @@ impl Reader {
                 "`{name}` of `{}` is set twice; the last value is kept",
                 object.name
             );
-            self.warning(codes::W0406, msg, span);
+            self.report(codes::W0406, msg, span);
         }
         if let Some(object) = self.objects.get_mut(o.idx()) {
             object.attrs.insert(name, (Value::Number(n), span));
@@ -410,7 +410,7 @@ impl Reader {
         if !self.functions.contains_key(name) {
             return false;
         }
-        let d = self.error(
+        let d = self.report(
             codes::E0405,
             format!("`{head}` changes the numeric function `{name}`: changing numeric fluents are not supported"),
             span,

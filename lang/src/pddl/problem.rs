@@ -50,7 +50,7 @@ impl Reader {
                 }
                 Some(":metric") => {
                     if !self.costs {
-                        self.warning(
+                        self.report(
                             codes::W0405,
                             "`:metric` is ignored: asmplan looks for plans with few steps",
                             s.span(),
@@ -61,7 +61,7 @@ impl Reader {
                     self.unsupported("`(:constraints …)`", ":constraints", s.span())
                 }
                 Some(":length") => {
-                    self.warning(codes::W0406, "`:length` is ignored", s.span());
+                    self.report(codes::W0406, "`:length` is ignored", s.span());
                 }
                 _ => self.malformed(
                     "a problem section such as `(:objects …)`, `(:init …)` or `(:goal …)`",
@@ -70,7 +70,7 @@ impl Reader {
             }
         }
         if !goal_seen {
-            self.error(codes::E0404, "the problem has no `(:goal …)`", whole)
+            self.report(codes::E0404, "the problem has no `(:goal …)`", whole)
                 .primary
                 .message = "this problem".to_string();
         }
@@ -91,7 +91,7 @@ impl Reader {
                 self.domain.name
             );
             let domain_span = self.domain.span;
-            self.warning(codes::W0403, msg, list.get(1).map_or(s.span(), Sexp::span))
+            self.report(codes::W0403, msg, list.get(1).map_or(s.span(), Sexp::span))
                 .secondary
                 .push(crate::diagnostic::Label {
                     span: domain_span,
@@ -112,7 +112,7 @@ impl Reader {
                 if self.costs || fluent == Some("total-cost") {
                     if !self.costs {
                         self.costs = true;
-                        self.warning(codes::W0402, "`total-cost` is ignored: plans are found as if every action cost the same", fact.span());
+                        self.report(codes::W0402, "`total-cost` is ignored: plans are found as if every action cost the same", fact.span());
                     }
                 } else {
                     self.unsupported(
@@ -123,7 +123,7 @@ impl Reader {
                 }
             }
             Some("not") => {
-                let d = self.error(
+                let d = self.report(
                     codes::E0404,
                     "`:init` lists the atoms that are true; a negation has no place there",
                     fact.span(),

@@ -106,16 +106,8 @@ impl Reader {
         }
     }
 
-    pub fn error(
-        &mut self,
-        code: codes::Code,
-        message: impl Into<String>,
-        span: Span,
-    ) -> &mut Diagnostic {
-        self.push(Diagnostic::new(code, message, span))
-    }
-
-    pub fn warning(
+    /// Report a diagnostic of `code` (an error or a warning, as the code says) at `span`.
+    pub fn report(
         &mut self,
         code: codes::Code,
         message: impl Into<String>,
@@ -136,7 +128,7 @@ impl Reader {
     /// Something is not where PDDL expects it.
     pub fn malformed(&mut self, expected: &str, found: &Sexp) {
         let msg = format!("expected {expected}, found {}", found.describe());
-        self.error(codes::E0404, msg, found.span()).primary.message =
+        self.report(codes::E0404, msg, found.span()).primary.message =
             format!("expected {expected}");
     }
 
@@ -146,7 +138,7 @@ impl Reader {
         let hint = format!(
             "asmplan reads STRIPS with :typing, :negative-preconditions and :equality; {what} needs {requirement}"
         );
-        let d = self.error(codes::E0405, msg, span);
+        let d = self.report(codes::E0405, msg, span);
         d.primary.message = "unsupported".to_string();
         d.hint = Some(hint);
     }
@@ -188,14 +180,14 @@ impl Reader {
                         self.type_spec(t)
                     }
                     None => {
-                        self.error(codes::E0404, "expected a type after `-`", item.span())
+                        self.report(codes::E0404, "expected a type after `-`", item.span())
                             .primary
                             .message = "a type name should follow".to_string();
                         None
                     }
                 };
                 if group_start == out.len() {
-                    self.error(
+                    self.report(
                         codes::E0404,
                         format!("expected {what} before `-`"),
                         item.span(),
@@ -234,7 +226,7 @@ impl Reader {
                     }
                 }
                 if members.is_empty() {
-                    self.error(codes::E0404, "`(either)` names no type", *span);
+                    self.report(codes::E0404, "`(either)` names no type", *span);
                     return None;
                 }
                 Some(TypeSpec::Either(members, *span))
@@ -295,7 +287,7 @@ impl Reader {
                         _ => format!("declared types: {} and {more} more", names.join(", ")),
                     }
                 };
-                self.error(codes::E0407, format!("unknown type `{name}`"), span)
+                self.report(codes::E0407, format!("unknown type `{name}`"), span)
                     .hint = Some(hint);
                 None
             }
@@ -332,7 +324,7 @@ impl Reader {
             let old_obj = &self.objects[old.idx()];
             let old_span = old_obj.span;
             if old_obj.ty == ty {
-                self.warning(
+                self.report(
                     codes::W0406,
                     format!("`{name}` is declared twice; the second is ignored"),
                     span,
@@ -343,7 +335,7 @@ impl Reader {
                     message: "first declared here".to_string(),
                 });
             } else {
-                let d = self.error(
+                let d = self.report(
                     codes::E0412,
                     format!("`{name}` is declared twice with different types"),
                     span,
@@ -367,7 +359,7 @@ impl Reader {
 
     /// Report a name defined twice (types, predicates, actions, parameters).
     pub fn duplicate(&mut self, what: &str, name: &str, span: Span, first: Span) {
-        self.error(
+        self.report(
             codes::E0412,
             format!("{what} `{name}` is defined twice"),
             span,

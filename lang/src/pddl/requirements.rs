@@ -90,7 +90,7 @@ impl Reader {
                 // Read as is.
             } else if req == ":action-costs" {
                 self.costs = true;
-                self.warning(codes::W0402, "`:action-costs` is ignored: plans are found as if every action cost the same", span)
+                self.report(codes::W0402, "`:action-costs` is ignored: plans are found as if every action cost the same", span)
                     .hint = Some(
                     "`(increase (total-cost) …)` effects, cost functions and `:metric` are dropped; the plans stay valid".to_string(),
                 );
@@ -98,7 +98,7 @@ impl Reader {
                 let msg = format!(
                     "requirement `{req}` is not supported; its constructs ({what}) are errors where they appear"
                 );
-                self.warning(codes::W0401, msg, span).hint = Some(
+                self.report(codes::W0401, msg, span).hint = Some(
                     "asmplan reads STRIPS with :typing, :negative-preconditions and :equality"
                         .to_string(),
                 );
@@ -109,7 +109,7 @@ impl Reader {
                     span,
                 );
             } else {
-                self.error(codes::E0406, format!("unknown requirement `{req}`"), span)
+                self.report(codes::E0406, format!("unknown requirement `{req}`"), span)
                     .hint = Some(format!(
                     "supported: {}; `:action-costs` is read and ignored",
                     SUPPORTED.join(" ")
@@ -134,7 +134,7 @@ impl Reader {
         for (feature, span) in used {
             let req = feature.requirement();
             if !self.declared.contains(req) {
-                self.warning(
+                self.report(
                     codes::W0404,
                     format!("this needs `{req}`, which is not declared in `:requirements`"),
                     span,
