@@ -4,17 +4,26 @@
 
 use crate::bits::BitSet;
 use crate::budget::Budget;
+use crate::fxhash::{FxHashMap, FxHashSet};
 use crate::relaxed::{Eval, Relaxed};
 use crate::task::{FactId, OpId, Task, apply};
 use crate::vocab::{Limit, Structure};
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap, HashSet, VecDeque};
+use std::collections::{BinaryHeap, VecDeque};
 
 fn goal_reached(task: &Task, s: &BitSet) -> bool {
     task.goal.iter().all(|g: &FactId| s.contains(g.idx()))
 }
 
-/// Enforced hill climbing with helpful actions: `Ok(None)` when it stalls.
+/// States one breadth-first plateau search of hill climbing may see before the climb gives
+/// up for best-first search. FF's climb has no such cap; 20,000 cost blocksworld prob09 26,000
+/// evaluations (0.2 s) before it stalled anyway, and best-first search from the start then
+/// needed 3,600. On the IPC corpus no climb that escaped a plateau needed more than 11,000
+/// states (blocksworld prob08), and with this cap every corpus plan keeps its length.
+pub(crate) const PLATEAU_STATES: usize = 2_000;
+
+/// Enforced hill climbing with helpful actions: `Ok(None)` when it stalls (a plateau search
+/// exhausts its states or passes [`PLATEAU_STATES`]).
 pub(crate) fn hill_climb(
     task: &Task,
     h: &mut Relaxed,
@@ -27,19 +36,21 @@ pub(crate) fn hill_climb(
         return Ok(None);
     };
     while !goal_reached(task, &cur) {
-        // Breadth-first from `cur` until a strictly better state.
-        let mut seen: HashSet<BitSet> = HashSet::new();
+        // Breadth-first from `cur` until a strictly better state. A node is its state, its
+        // parent node and the operator from there (node 0 is `cur`).
+        let mut seen: FxHashSet<BitSet> = FxHashSet::default();
         seen.insert(cur.clone());
-        let mut queue: VecDeque<(BitSet, Vec<OpId>, Vec<OpId>)> = VecDeque::new();
-        queue.push_back((cur.clone(), Vec::new(), cur_eval.helpful.clone()));
-        let mut found: Option<(BitSet, Vec<OpId>, Eval)> = None;
-        // A stored state: its words in `seen` and in the queue, hashing and a path.
+        let mut nodes: Vec<(BitSet, usize, OpId)> = vec![(cur.clone(), usize::MAX, OpId(0))];
+        let mut queue: VecDeque<(usize, Vec<OpId>)> = VecDeque::new();
+        queue.push_back((0, cur_eval.helpful.clone()));
+        let mut found: Option<(usize, Eval)> = None;
+        // A stored state: its words in `seen` and in the nodes, hashing and a link.
         let per_state = cur.n_words() * 16 + 96 + plan.len().min(64) * 4;
-        'bfs: while let Some((s, path, helpful)) = queue.pop_front() {
+        'bfs: while let Some((ni, helpful)) = queue.pop_front() {
             for o in helpful {
                 budget.check()?;
                 budget.spend(1)?;
-                let child = apply(task, &s, &[o]);
+                let child = apply(task, &nodes[ni].0, &[o]);
                 if !seen.insert(child.clone()) {
                     continue;
                 }
@@ -48,23 +59,29 @@ pub(crate) fn hill_climb(
                     (seen.len() + queue.len()).saturating_mul(per_state),
                 )?;
                 let Some(e) = h.eval(&child) else { continue };
-                let mut p = path.clone();
-                p.push(o);
-                if e.h < cur_eval.h || goal_reached(task, &child) {
-                    found = Some((child, p, e));
+                let better = e.h < cur_eval.h || goal_reached(task, &child);
+                nodes.push((child, ni, o));
+                if better {
+                    found = Some((nodes.len() - 1, e));
                     break 'bfs;
                 }
-                let hl = e.helpful;
-                queue.push_back((child, p, hl));
+                queue.push_back((nodes.len() - 1, e.helpful));
             }
-            if seen.len() > 20_000 {
+            if seen.len() > PLATEAU_STATES {
                 break;
             }
         }
         match found {
-            Some((s, p, e)) => {
+            Some((ni, e)) => {
+                let mut p = Vec::new();
+                let mut at = ni;
+                while at != 0 {
+                    p.push(nodes[at].2);
+                    at = nodes[at].1;
+                }
+                p.reverse();
                 plan.extend(p);
-                cur = s;
+                cur = nodes.swap_remove(ni).0;
                 cur_eval = e;
             }
             None => return Ok(None),
@@ -74,29 +91,33 @@ pub(crate) fn hill_climb(
 }
 
 /// Greedy best-first search on h_FF over all applicable operators, helpful ones first.
-/// Complete: `Ok(None)` means every reachable live state was expanded.
+/// Complete: `Ok(None)` means every reachable live state was expanded. Each state is
+/// evaluated once, when generated; its applicable and helpful operators wait with it.
 pub(crate) fn best_first(
     task: &Task,
     h: &mut Relaxed,
     start: &BitSet,
     budget: &Budget,
 ) -> Result<Option<Vec<OpId>>, Limit> {
-    let mut parent: HashMap<BitSet, Option<(BitSet, OpId)>> = HashMap::new();
+    let mut parent: FxHashMap<BitSet, Option<(BitSet, OpId)>> = FxHashMap::default();
     let mut heap: BinaryHeap<Reverse<(usize, bool, u64, usize)>> = BinaryHeap::new();
-    let mut states: Vec<BitSet> = Vec::new();
+    // Generated states with their evaluation, until expanded.
+    let mut states: Vec<(BitSet, Option<Eval>)> = Vec::new();
     let Some(e0) = h.eval(start) else {
         return Ok(None);
     };
+    let op_bytes = |e: &Eval| (e.helpful.len() + e.applicable.len()) * 4 + 32;
+    let mut eval_bytes = op_bytes(&e0);
     parent.insert(start.clone(), None);
-    states.push(start.clone());
     heap.push(Reverse((e0.h, false, 0, 0)));
+    states.push((start.clone(), Some(e0)));
     let mut counter = 0u64;
     // A stored state: in `states`, as a key of `parent` and as a parent value, plus entries.
     let per_state = start.n_words() * 24 + 160;
     while let Some(Reverse((_, _, _, si))) = heap.pop() {
         budget.check()?;
         budget.spend(1)?;
-        let s = states[si].clone();
+        let s = states[si].0.clone();
         if goal_reached(task, &s) {
             let mut seq = Vec::new();
             let mut cur = s;
@@ -107,8 +128,11 @@ pub(crate) fn best_first(
             seq.reverse();
             return Ok(Some(seq));
         }
-        let Some(e) = h.eval(&s) else { continue };
-        let helpful: HashSet<OpId> = e.helpful.iter().copied().collect();
+        let Some(e) = states[si].1.take() else {
+            continue;
+        };
+        eval_bytes = eval_bytes.saturating_sub(op_bytes(&e));
+        let helpful: FxHashSet<OpId> = e.helpful.iter().copied().collect();
         for o in e.applicable {
             let child = apply(task, &s, &[o]);
             if parent.contains_key(&child) {
@@ -119,18 +143,23 @@ pub(crate) fn best_first(
                 continue;
             };
             counter += 1;
+            eval_bytes = eval_bytes.saturating_add(op_bytes(&ce));
             budget.check_memory(
                 Structure::SearchStates,
-                parent.len().saturating_add(1).saturating_mul(per_state),
+                parent
+                    .len()
+                    .saturating_add(1)
+                    .saturating_mul(per_state)
+                    .saturating_add(eval_bytes),
             )?;
             parent.insert(child.clone(), Some((s.clone(), o)));
-            states.push(child);
             heap.push(Reverse((
                 ce.h,
                 !helpful.contains(&o),
                 counter,
-                states.len() - 1,
+                states.len(),
             )));
+            states.push((child, Some(ce)));
         }
     }
     Ok(None)
