@@ -10,7 +10,7 @@
 
 use crate::bits::BitSet;
 use crate::budget::Budget;
-use crate::fxhash::{FxHashMap, FxHasher};
+use crate::fxhash::FxHasher;
 use crate::pack::pack;
 use crate::task::{OpId, Plan, Task};
 use crate::validate::validate;
@@ -209,20 +209,31 @@ fn has(s: &[u64], i: usize) -> bool {
 }
 
 /// The neighbourhood graph's states, one flat arena of words, interned through an Fx hash
-/// with chaining: no allocation per state (hashing and allocating boxed bitsets cost more
-/// than the search itself).
+/// in an open-addressing table of ids: no allocation per state (hashing and allocating
+/// boxed bitsets cost more than the search itself).
 struct Arena {
     words: usize,
     data: Vec<u64>,
-    heads: FxHashMap<u64, u32>,
-    chain: Vec<u32>,
+    /// State ids by hash, linear probing, `NONE` where empty; a power of two long, at most
+    /// half full.
+    slots: Vec<u32>,
+    len: usize,
 }
 
 const NONE: u32 = u32::MAX;
 
 impl Arena {
+    fn new(words: usize) -> Arena {
+        Arena {
+            words,
+            data: Vec::new(),
+            slots: vec![NONE; 1024],
+            len: 0,
+        }
+    }
+
     fn len(&self) -> usize {
-        self.chain.len()
+        self.len
     }
 
     fn get(&self, id: u32) -> &[u64] {
@@ -230,26 +241,57 @@ impl Arena {
         &self.data[at..at + self.words]
     }
 
-    /// The id of the state in `scratch`, adding it when new; `true` when it was new.
-    fn intern(&mut self, scratch: &[u64]) -> (u32, bool) {
+    fn hash(state: &[u64]) -> usize {
         let mut h = FxHasher::default();
-        for &w in scratch {
+        for &w in state {
             h.write_u64(w);
         }
-        let key = h.finish();
-        let head = self.heads.get(&key).copied().unwrap_or(NONE);
-        let mut cur = head;
-        while cur != NONE {
-            if self.get(cur) == scratch {
-                return (cur, false);
+        // The Fx product's low bits depend only on the words' low bits: mix them in (the
+        // finaliser of MurmurHash3) before the table takes the low bits.
+        let mut x = h.finish();
+        x ^= x >> 33;
+        x = x.wrapping_mul(0xff51_afd7_ed55_8ccd);
+        x ^= x >> 33;
+        x as usize
+    }
+
+    /// The id of the state in `scratch`, adding it when new; `true` when it was new.
+    fn intern(&mut self, scratch: &[u64]) -> (u32, bool) {
+        let mask = self.slots.len() - 1;
+        let mut at = Self::hash(scratch) & mask;
+        loop {
+            let id = self.slots[at];
+            if id == NONE {
+                break;
             }
-            cur = self.chain[cur as usize];
+            if self.get(id) == scratch {
+                return (id, false);
+            }
+            at = (at + 1) & mask;
         }
-        let id = self.chain.len() as u32;
+        let id = self.len as u32;
         self.data.extend_from_slice(scratch);
-        self.chain.push(head);
-        self.heads.insert(key, id);
+        self.slots[at] = id;
+        self.len += 1;
+        if self.len * 2 > self.slots.len() {
+            self.grow();
+        }
         (id, true)
+    }
+
+    /// Doubles the table and re-inserts every id.
+    fn grow(&mut self) {
+        let n = self.slots.len() * 2;
+        let mask = n - 1;
+        let mut slots = vec![NONE; n];
+        for id in 0..self.len as u32 {
+            let mut at = Self::hash(self.get(id)) & mask;
+            while slots[at] != NONE {
+                at = (at + 1) & mask;
+            }
+            slots[at] = id;
+        }
+        self.slots = slots;
     }
 
     /// The state `id` with operator `o` applied, into `scratch`.
@@ -283,19 +325,19 @@ fn neighbourhood(
     work: &mut Work,
 ) -> Option<(Vec<OpId>, usize)> {
     let words = task.facts.len().div_ceil(64).max(1);
-    let mut states = Arena {
-        words,
-        data: Vec::new(),
-        heads: FxHashMap::default(),
-        chain: Vec::new(),
-    };
-    let mut edges: Vec<Vec<(u32, OpId)>> = Vec::new();
+    let mut states = Arena::new(words);
+    // The plan's own edges, by state of its trajectory (its states come first, from id 0).
+    let mut plan_edges: Vec<Vec<(u32, OpId)>> = Vec::new();
+    // Each expanded state's edges, one run `from..to` of `flat` (a state is expanded once).
+    let mut flat: Vec<(u32, OpId)> = Vec::new();
+    let mut runs: Vec<(usize, usize)> = Vec::new();
     let mut expanded: Vec<bool> = Vec::new();
     let mut scratch: Vec<u64> = initial(task).words().to_vec();
     scratch.resize(words, 0);
     // The plan's own trajectory.
     let (start, _) = states.intern(&scratch);
-    edges.push(Vec::new());
+    plan_edges.push(Vec::new());
+    runs.push((0, 0));
     expanded.push(false);
     let mut trajectory = vec![start];
     for &o in seq {
@@ -304,11 +346,12 @@ fn neighbourhood(
         states.successor(task, last, o, &mut scratch);
         let (id, new) = states.intern(&scratch);
         if new {
-            edges.push(Vec::new());
+            plan_edges.push(Vec::new());
+            runs.push((0, 0));
             expanded.push(false);
         }
         // The plan's own edges, whether or not its states get expanded.
-        edges[last as usize].push((id, o));
+        plan_edges[last as usize].push((id, o));
         trajectory.push(id);
     }
     if states.len() >= room {
@@ -325,22 +368,25 @@ fn neighbourhood(
             }
             expanded[sid as usize] = true;
             succ.of(task, states.get(sid), &mut buf, work);
+            let run_start = flat.len();
             for &o in &buf {
                 // Checked per successor: one state of a large task can have 10⁵ of them.
                 if states.len() >= room || work.left == 0 {
+                    runs[sid as usize] = (run_start, flat.len());
                     break 'roots;
                 }
                 work.spend(work.words);
                 states.successor(task, sid, o, &mut scratch);
                 let (cid, new) = states.intern(&scratch);
                 if new {
-                    edges.push(Vec::new());
+                    runs.push((0, 0));
                     expanded.push(false);
                     fresh += 1;
                     queue.push_back(cid);
                 }
-                edges[sid as usize].push((cid, o));
+                flat.push((cid, o));
             }
+            runs[sid as usize] = (run_start, flat.len());
             if states.len() >= room || work.left == 0 {
                 break 'roots;
             }
@@ -366,7 +412,10 @@ fn neighbourhood(
             path.reverse();
             return Some((path, n));
         }
-        for &(cid, o) in &edges[sid as usize] {
+        let (from, to) = runs[sid as usize];
+        let own = plan_edges.get(sid as usize).map_or(&[][..], Vec::as_slice);
+        let expansion = &flat[from..to];
+        for &(cid, o) in own.iter().chain(expansion) {
             if !seen[cid as usize] {
                 seen[cid as usize] = true;
                 parent[cid as usize] = Some((sid, o));
