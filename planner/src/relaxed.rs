@@ -18,6 +18,13 @@ pub struct Relaxed<'t> {
     touched_facts: Vec<u32>,
     touched_ops: Vec<u32>,
     is_goal: Vec<bool>,
+    /// Each operator's precondition count.
+    pre_len: Vec<u32>,
+    /// Scratch lists reused across evaluations.
+    frontier: Vec<u32>,
+    next: Vec<u32>,
+    ready: Vec<u32>,
+    by_layer: Vec<Vec<u32>>,
     pub evals: u64,
 }
 
@@ -72,6 +79,11 @@ impl<'t> Relaxed<'t> {
             touched_facts: Vec::new(),
             touched_ops: Vec::new(),
             is_goal,
+            pre_len: task.ops.iter().map(|o| o.pre.len() as u32).collect(),
+            frontier: Vec::new(),
+            next: Vec::new(),
+            ready: Vec::new(),
+            by_layer: Vec::new(),
             evals: 0,
         }
     }
@@ -83,7 +95,7 @@ impl<'t> Relaxed<'t> {
             self.needed[f as usize] = false;
         }
         for &o in &self.touched_ops {
-            self.missing[o as usize] = self.task.ops[o as usize].pre.len() as u32;
+            self.missing[o as usize] = self.pre_len[o as usize];
             self.in_plan[o as usize] = false;
         }
         self.touched_facts.clear();
@@ -95,7 +107,12 @@ impl<'t> Relaxed<'t> {
         self.evals += 1;
         self.reset();
         let task = self.task;
-        let mut frontier: Vec<u32> = Vec::new();
+        let mut frontier = std::mem::take(&mut self.frontier);
+        let mut next = std::mem::take(&mut self.next);
+        let mut ready = std::mem::take(&mut self.ready);
+        frontier.clear();
+        ready.clear();
+        ready.extend_from_slice(&self.no_pre);
         for f in state.iter() {
             self.fact_layer[f] = 0;
             self.touched_facts.push(f as u32);
@@ -108,12 +125,11 @@ impl<'t> Relaxed<'t> {
             .count();
         let mut applicable: Vec<OpId> = Vec::new();
         let mut layer = 0u32;
-        let mut ready: Vec<u32> = self.no_pre.clone();
         while goals_left > 0 {
             for &f in &frontier {
                 for &o in &self.users[f as usize] {
                     let m = &mut self.missing[o as usize];
-                    if *m == task.ops[o as usize].pre.len() as u32 {
+                    if *m == self.pre_len[o as usize] {
                         self.touched_ops.push(o);
                     }
                     *m -= 1;
@@ -123,9 +139,12 @@ impl<'t> Relaxed<'t> {
                 }
             }
             if ready.is_empty() {
+                self.frontier = frontier;
+                self.next = next;
+                self.ready = ready;
                 return None;
             }
-            let mut next: Vec<u32> = Vec::new();
+            next.clear();
             for &o in &ready {
                 if layer == 0 {
                     applicable.push(OpId(o));
@@ -144,11 +163,20 @@ impl<'t> Relaxed<'t> {
                 }
             }
             ready.clear();
-            frontier = next;
+            std::mem::swap(&mut frontier, &mut next);
             layer += 1;
         }
+        self.frontier = frontier;
+        self.next = next;
+        self.ready = ready;
         // Extract the relaxed plan, latest layer first.
-        let mut by_layer: Vec<Vec<u32>> = vec![Vec::new(); layer as usize + 1];
+        let mut by_layer = std::mem::take(&mut self.by_layer);
+        for l in by_layer.iter_mut() {
+            l.clear();
+        }
+        if by_layer.len() < layer as usize + 1 {
+            by_layer.resize(layer as usize + 1, Vec::new());
+        }
         for g in &task.goal {
             let l = self.fact_layer[g.idx()];
             if l > 0 && !self.needed[g.idx()] {
@@ -157,13 +185,9 @@ impl<'t> Relaxed<'t> {
             }
         }
         let mut h = 0usize;
-        let mut layer1: Vec<u32> = Vec::new();
-        for l in (1..by_layer.len()).rev() {
+        for l in (1..=layer as usize).rev() {
             let facts = std::mem::take(&mut by_layer[l]);
-            for f in facts {
-                if l == 1 {
-                    layer1.push(f);
-                }
+            for &f in &facts {
                 let o = self.supporter[f as usize];
                 if o == INF || self.in_plan[o as usize] {
                     continue;
@@ -178,7 +202,9 @@ impl<'t> Relaxed<'t> {
                     }
                 }
             }
+            by_layer[l] = facts;
         }
+        self.by_layer = by_layer;
         let mut helpful: Vec<OpId> = applicable
             .iter()
             .copied()
@@ -191,7 +217,6 @@ impl<'t> Relaxed<'t> {
             .collect();
         // Operators the relaxed plan itself chose go first.
         helpful.sort_by_key(|o| (!self.in_plan[o.idx()], o.0));
-        let _ = layer1;
         Some(Eval {
             h,
             helpful,
