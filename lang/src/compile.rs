@@ -7,13 +7,14 @@ use std::collections::BTreeSet;
 use crate::ast;
 use crate::check;
 use crate::diagnostic::{Diagnostic, has_errors};
-use crate::lexer::{self, Token};
+use crate::lexer;
 use crate::model;
 use crate::parser;
 use crate::prelude::Prelude;
 use crate::source::SourceDb;
 use crate::span::{FileId, Span};
 use crate::suggest;
+use crate::token::Token;
 
 /// What `compile` found: the program (when there are no errors) and every diagnostic.
 #[derive(Clone, Debug)]

@@ -20,6 +20,7 @@ pub mod render;
 pub mod source;
 pub mod span;
 pub mod suggest;
+mod token;
 
 pub use compile::{Compiled, compile};
 pub use diagnostic::{Diagnostic, Label, Severity, has_errors};

@@ -14,8 +14,8 @@ use crate::ast::{
     ActionDecl, Attr, AttrValue, BinOp, CmpOp, Cond, DeriveDecl, DoBody, Domain, Expr, ExprKind,
     File, Ident, Item, Lit, ObjectDecl, ParamDecl, Path, PredDecl, Problem, TypeDecl,
 };
-use crate::lexer::{Keyword, Token};
 use crate::span::{FileId, Span};
+use crate::token::{Keyword, Token};
 
 pub(crate) type ParseError<'tok, 'src> = Rich<'tok, Token<'src>, SimpleSpan>;
 type Extra<'tok, 'src> = extra::Err<ParseError<'tok, 'src>>;
