@@ -403,3 +403,116 @@ fn the_circle_finder_finds_a_circle() {
         found[0]
     );
 }
+
+/// The top-level modules of the crate at `src` with the siblings each imports.
+fn top_level_edges(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
+    let (krate, refs) = references(src);
+    let mut edges: BTreeMap<String, BTreeSet<String>> = krate
+        .files
+        .keys()
+        .filter_map(|m| m.first().cloned())
+        .map(|m| (m, BTreeSet::new()))
+        .collect();
+    for (from, _, to) in &refs {
+        if let (Some(a), Some(b)) = (from.first(), to.first())
+            && a != b
+        {
+            edges.entry(a.clone()).or_default().insert(b.clone());
+        }
+    }
+    edges
+}
+
+/// Each module's layer: 0 for one that imports no sibling, else one more than the highest
+/// layer it imports (circles, which the other test refuses, are cut where they close).
+fn layers(edges: &BTreeMap<String, BTreeSet<String>>) -> BTreeMap<String, usize> {
+    fn layer(
+        m: &str,
+        edges: &BTreeMap<String, BTreeSet<String>>,
+        done: &mut BTreeMap<String, usize>,
+        path: &mut Vec<String>,
+    ) -> usize {
+        if let Some(&l) = done.get(m) {
+            return l;
+        }
+        if path.iter().any(|p| p == m) {
+            return 0;
+        }
+        path.push(m.to_string());
+        let l = edges
+            .get(m)
+            .into_iter()
+            .flatten()
+            .map(|d| layer(d, edges, done, path) + 1)
+            .max()
+            .unwrap_or(0);
+        path.pop();
+        done.insert(m.to_string(), l);
+        l
+    }
+    let mut done = BTreeMap::new();
+    for m in edges.keys() {
+        layer(m, edges, &mut done, &mut Vec::new());
+    }
+    done
+}
+
+/// docs/structure.md: the crates and, in each, its top-level modules drawn in layers, each
+/// with what it imports. Generated from the sources; `UPDATE_EXPECT=1` rewrites it.
+fn structure_markdown() -> String {
+    let mut out = String::from(
+        "# Structure of the workspace\n\n\
+         Generated from the sources by `tests/cli/circles.rs` (`UPDATE_EXPECT=1 cargo test --test cli \
+         circles` rewrites it; the test fails when it is stale). Imports point down only: a \
+         module imports from the layers below it, never from its own layer or above, and no \
+         circle exists at any level of any crate (the same test checks every level, not only \
+         the top one shown here).\n\n\
+         ```\ncrates:  lang ◀ planner ◀ stdlib ◀ sim ◀ asmplan (the binary)\n```\n",
+    );
+    for (name, dir) in [
+        ("lang", "lang"),
+        ("planner", "planner"),
+        ("stdlib", "stdlib"),
+        ("sim", "sim"),
+        ("asmplan (src/)", "."),
+    ] {
+        let edges = top_level_edges(&root().join(dir).join("src"));
+        let layer = layers(&edges);
+        let top = layer.values().copied().max().unwrap_or(0);
+        out.push_str(&format!("\n## {name}\n\n```\n"));
+        for l in (0..=top).rev() {
+            let here: Vec<&String> = layer
+                .iter()
+                .filter(|&(_, &x)| x == l)
+                .map(|(m, _)| m)
+                .collect();
+            for m in here {
+                let deps: Vec<&str> = edges[m].iter().map(String::as_str).collect();
+                let line = if deps.is_empty() {
+                    format!("L{l:<2} {m}")
+                } else {
+                    format!("L{l:<2} {m:<12} ─▶ {}", deps.join(", "))
+                };
+                out.push_str(line.trim_end());
+                out.push('\n');
+            }
+        }
+        out.push_str("```\n");
+    }
+    out
+}
+
+#[test]
+fn the_structure_drawing_is_generated_from_the_sources() {
+    let generated = structure_markdown();
+    let path = root().join("docs/structure.md");
+    if std::env::var_os("UPDATE_EXPECT").is_some() {
+        fs::write(&path, &generated).expect("write docs/structure.md");
+    }
+    let docs = fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        docs == generated,
+        "docs/structure.md differs from the sources' imports (UPDATE_EXPECT=1 cargo test --test \
+         cli circles rewrites it):\n{generated}"
+    );
+}
