@@ -127,7 +127,7 @@ pub(crate) fn plan_by_groups(
         }
         let found = match hill_climb(&sub, &mut h, &start, budget)? {
             Some(s) => Some(s),
-            None => best_first(&sub, &mut h, &start, budget)?,
+            None => best_first(&sub, &mut h, &start, budget)?.ok(),
         };
         evals += h.evals;
         let Some(seq) = found else { return Ok(None) };

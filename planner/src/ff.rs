@@ -33,6 +33,8 @@ pub(crate) fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stat
         }
         s
     };
+    // Distinct states best-first search reached when it exhausted them.
+    let mut exhausted = 0usize;
     // Independent goal groups first, each on its own small sub-task.
     let result = match crate::agenda::plan_by_groups(task, budget) {
         Ok(Some((seq, groups, evals))) => {
@@ -72,7 +74,14 @@ pub(crate) fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stat
                     Engine::Ff,
                     "hill climbing stalled; best-first search".into(),
                 ));
-                best_first(task, &mut h, &start, budget)
+                match best_first(task, &mut h, &start, budget) {
+                    Ok(Ok(seq)) => Ok(Some(seq)),
+                    Ok(Err(states)) => {
+                        exhausted = states;
+                        Ok(None)
+                    }
+                    Err(l) => Err(l),
+                }
             }
             Err(l) => Err(l),
         },
@@ -109,7 +118,7 @@ pub(crate) fn run(task: &Task, opts: &Options, budget: &Budget, stats: &mut Stat
             unsolvable(
                 Why::Exhausted {
                     goals: task.goal.clone(),
-                    states: h.evals as usize,
+                    states: exhausted,
                 },
                 stats,
             )

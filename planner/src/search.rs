@@ -16,10 +16,11 @@ fn goal_reached(task: &Task, s: &BitSet) -> bool {
 }
 
 /// States one breadth-first plateau search of hill climbing may see before the climb gives
-/// up for best-first search. FF's climb has no such cap; 20,000 cost blocksworld prob09 26,000
-/// evaluations (0.2 s) before it stalled anyway, and best-first search from the start then
-/// needed 3,600. On the IPC corpus no climb that escaped a plateau needed more than 11,000
-/// states (blocksworld prob08), and with this cap every corpus plan keeps its length.
+/// up for best-first search. FF's climb has no such cap; at 20,000 blocksworld prob09 spent
+/// 26,200 evaluations (0.2 s) climbing before it stalled anyway, and best-first search from
+/// the start then needed 3,600. On the IPC corpus the largest plateau a climb escaped was
+/// 11,063 states (blocksworld prob08, which now goes to best-first search too); with this cap
+/// all 47 corpus plans are the same as with 20,000 (docs/benchmarks.md, the IPC corpus).
 pub(crate) const PLATEAU_STATES: usize = 2_000;
 
 /// Enforced hill climbing with helpful actions: `Ok(None)` when it stalls (a plateau search
@@ -91,20 +92,21 @@ pub(crate) fn hill_climb(
 }
 
 /// Greedy best-first search on h_FF over all applicable operators, helpful ones first.
-/// Complete: `Ok(None)` means every reachable live state was expanded. Each state is
-/// evaluated once, when generated; its applicable and helpful operators wait with it.
+/// Complete: `Ok(Err(n))` means every reachable live state was expanded, `n` distinct states
+/// reached in all (relaxed dead ends included). Each state is evaluated once, when
+/// generated; its applicable and helpful operators wait with it.
 pub(crate) fn best_first(
     task: &Task,
     h: &mut Relaxed,
     start: &BitSet,
     budget: &Budget,
-) -> Result<Option<Vec<OpId>>, Limit> {
+) -> Result<Result<Vec<OpId>, usize>, Limit> {
     let mut parent: FxHashMap<BitSet, Option<(BitSet, OpId)>> = FxHashMap::default();
     let mut heap: BinaryHeap<Reverse<(usize, bool, u64, usize)>> = BinaryHeap::new();
     // Generated states with their evaluation, until expanded.
     let mut states: Vec<(BitSet, Option<Eval>)> = Vec::new();
     let Some(e0) = h.eval(start) else {
-        return Ok(None);
+        return Ok(Err(1));
     };
     let op_bytes = |e: &Eval| (e.helpful.len() + e.applicable.len()) * 4 + 32;
     let mut eval_bytes = op_bytes(&e0);
@@ -126,7 +128,7 @@ pub(crate) fn best_first(
                 cur = prev.clone();
             }
             seq.reverse();
-            return Ok(Some(seq));
+            return Ok(Ok(seq));
         }
         let Some(e) = states[si].1.take() else {
             continue;
@@ -162,5 +164,5 @@ pub(crate) fn best_first(
             states.push((child, Some(ce)));
         }
     }
-    Ok(None)
+    Ok(Err(parent.len()))
 }

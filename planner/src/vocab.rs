@@ -237,7 +237,8 @@ pub enum Why {
     Exhausted {
         /// The goals no reachable state satisfies.
         goals: Vec<FactId>,
-        /// The number of reachable states explored.
+        /// The number of distinct states the search reached (FF's best-first search does not
+        /// expand relaxed dead ends, so it may reach fewer than breadth-first search).
         states: usize,
     },
 }
