@@ -9,8 +9,8 @@ use crate::judge;
 use crate::layout::{JAW_OPEN_GAP, Layout, PlanPose};
 use crate::moves::{FAST, SLOW, TRAVEL_Z, Waypoint};
 use crate::report::{
-    Failure, FinalPose, GoalCheck, HoldCheck, JointFound, JointKind, PlaceCheck, Report, Sketch,
-    Verdict,
+    Failure, FinalPose, GoalCheck, GoalMiss, HoldCheck, JointFound, JointKind, PlaceCheck,
+    PlaceMiss, Report, Sketch, Verdict,
 };
 use nalgebra::{Isometry3, Point3, Vector3};
 use std::collections::BTreeMap;
@@ -32,8 +32,16 @@ fn axis_angle(a: &Isometry3<f64>, b: &Isometry3<f64>) -> f64 {
     x.dot(&y).abs().min(1.0).acos().to_degrees()
 }
 
-/// The tubes lifted and how far each rose, and the notes of assemblies not lifted.
-type Lifted = (Vec<(String, f64)>, Vec<String>);
+/// The tubes lifted and how far each rose, and the assemblies not lifted (their tubes' names).
+type Lifted = (Vec<(String, f64)>, Vec<Vec<String>>);
+
+/// The hold check's note on an assembly not lifted.
+fn not_lifted_note(names: &[String]) -> String {
+    format!(
+        "no free grasp to lift the assembly of {}: its welds were not load-tested",
+        names.join(", ")
+    )
+}
 
 impl Cell {
     fn welded(&self, a: &str, b: &str) -> bool {
@@ -90,7 +98,7 @@ impl Cell {
                 .find(|j| (j.a == na && j.b == nb) || (j.a == nb && j.b == na));
             let found = j.and_then(|j| j.kind);
             let welded = self.welded(&na, &nb);
-            let mut note = String::new();
+            let mut why = None;
             let mut verified = welded && found == Some(expected);
             if expected == JointKind::Tee
                 && found == Some(JointKind::Tee)
@@ -98,15 +106,15 @@ impl Cell {
                 && stem != na
             {
                 verified = false;
-                note = format!("the stem is `{stem}`, not `{na}`");
+                why = Some(GoalMiss::WrongStem {
+                    stem,
+                    expected: na.clone(),
+                });
             }
             if !welded {
-                note = "not welded".into();
+                why = Some(GoalMiss::NotWelded);
             } else if found != Some(expected) {
-                note = format!(
-                    "the tubes meet as {}",
-                    found.map_or("no joint type".to_string(), |k| k.name().to_string())
-                );
+                why = Some(GoalMiss::WrongType { found });
             }
             out.push(GoalCheck {
                 goal,
@@ -114,7 +122,8 @@ impl Cell {
                 found,
                 welded,
                 verified,
-                note,
+                note: why.as_ref().map_or(String::new(), ToString::to_string),
+                why,
             });
         }
         out
@@ -173,14 +182,17 @@ impl Cell {
             );
             let said = self.rules.location(*t) == Some(*p);
             let pose = poses.iter().find(|f| f.name == tn);
-            let (verified, note) = if !said {
-                (false, format!("the program leaves `{tn}` elsewhere"))
+            let (verified, why) = if !said {
+                (false, Some(PlaceMiss::Elsewhere { tube: tn.clone() }))
             } else if let Some(f) = self.layout.fastener(*p) {
                 match pose.and_then(|x| x.within_tolerance) {
-                    Some(true) => (true, String::new()),
+                    Some(true) => (true, None),
                     _ => (
                         false,
-                        format!("`{tn}` is not at `{}`'s target within tolerance", f.name),
+                        Some(PlaceMiss::OffTarget {
+                            tube: tn.clone(),
+                            fastener: f.name.clone(),
+                        }),
                     ),
                 }
             } else if let Some(c) = self.layout.container(*p) {
@@ -196,17 +208,24 @@ impl Cell {
                     })
                 });
                 if on_tray {
-                    (true, String::new())
+                    (true, None)
                 } else {
-                    (false, format!("`{tn}` does not lie in `{pn}`"))
+                    (
+                        false,
+                        Some(PlaceMiss::NotIn {
+                            tube: tn.clone(),
+                            container: pn.clone(),
+                        }),
+                    )
                 }
             } else {
-                (said, String::new())
+                (said, None)
             };
             out.push(PlaceCheck {
                 goal: format!("in({tn}, {pn})"),
                 verified,
-                note,
+                note: why.as_ref().map_or(String::new(), ToString::to_string),
+                why,
             });
         }
         out
@@ -347,17 +366,15 @@ impl Cell {
             }
         }
         let mut lifted = Vec::new();
-        let mut notes = Vec::new();
+        let mut not_lifted = Vec::new();
         for (_, members) in groups {
             let Some((arm, first, here)) = self.lift_point(&members) else {
-                let names: Vec<&str> = members
-                    .iter()
-                    .map(|&m| self.tubes[m].geom.name.as_str())
-                    .collect();
-                notes.push(format!(
-                    "no free grasp to lift the assembly of {}: its welds were not load-tested",
-                    names.join(", ")
-                ));
+                not_lifted.push(
+                    members
+                        .iter()
+                        .map(|&m| self.tubes[m].geom.name.clone())
+                        .collect(),
+                );
                 continue;
             };
             self.park_others(arm)?;
@@ -399,7 +416,7 @@ impl Cell {
             )?;
             self.lift_release(arm, first)?;
         }
-        Ok((lifted, notes))
+        Ok((lifted, not_lifted))
     }
 
     fn lift_grasp(
@@ -455,6 +472,7 @@ impl Cell {
             max_drift_deg: 0.0,
             held: false,
             lifted: Vec::new(),
+            not_lifted: Vec::new(),
             note: String::new(),
         };
         if let Err(e) = self.open_all_clamps().and_then(|_| self.wait(SETTLE_S)) {
@@ -479,9 +497,11 @@ impl Cell {
             return (check, Some(drift));
         }
         match self.lift_test() {
-            Ok((l, notes)) => {
+            Ok((l, not_lifted)) => {
                 check.lifted = l;
+                let notes: Vec<String> = not_lifted.iter().map(|n| not_lifted_note(n)).collect();
                 check.note = notes.join("; ");
+                check.not_lifted = not_lifted;
             }
             Err(e) => return (check, Some(e)),
         }

@@ -35,7 +35,7 @@ pub use config::{Fault, SimConfig};
 pub use demo::run_calls;
 pub use error::SetupError;
 pub use observe::{OBSERVED_PREDS, Observation, Seen};
-pub use report::{Report, Verdict};
+pub use report::{RecoveryError, Report, Verdict};
 pub use script::{Stopped, run, run_on, run_script};
 
 /// Build the cell of `spec`, make `calls` in order, judge and report.

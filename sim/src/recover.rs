@@ -10,7 +10,7 @@ use crate::cell::{Cell, FINGER_OPEN_GAP, Grasp};
 use crate::moves::{APPROACH, FAST, Goal, Micro, RELEASE_DROP, SLOW, TRAVEL_Z, Waypoint};
 use crate::observe::Seen;
 use crate::physics::{from_pose, to_pose};
-use crate::report::Failure;
+use crate::report::{CommandResult, Failure, RecoveryError};
 use crate::trace::EventKind;
 use nalgebra::Vector3;
 use rapier3d::prelude::*;
@@ -19,10 +19,10 @@ impl Cell {
     /// Clear the failure and bring every arm clear, so another program can run from the cell
     /// as it physically stands. Returns what was done, one line per arm; `Err` when the cell
     /// cannot go on (the physics engine panicked, or a recovery motion failed: that failure is
-    /// then the run's).
-    pub fn recover(&mut self) -> Result<Vec<String>, String> {
+    /// then the run's, and the error's).
+    pub fn recover(&mut self) -> Result<Vec<String>, RecoveryError> {
         if self.poisoned {
-            return Err("the physics engine panicked: nothing more can be simulated".into());
+            return Err(RecoveryError::EnginePanicked);
         }
         let Some(failed) = self.failure.take() else {
             return Ok(Vec::new());
@@ -76,17 +76,23 @@ impl Cell {
             let rec = self.start_record(&call);
             match self.run_micros(micros) {
                 Ok(()) => {
-                    self.finish_record(rec, "ok".into());
+                    self.finish_record(rec, CommandResult::Ok);
                     done.push(format!("`{name}` {what}"));
                 }
                 Err(cause) => {
-                    self.finish_record(rec, cause.to_string());
+                    self.finish_record(
+                        rec,
+                        CommandResult::Failed {
+                            cause: cause.clone(),
+                        },
+                    );
                     let f =
                         Failure::new(None, call, self.time, cause, Some(name)).recovering(failed);
-                    let msg = f.to_string();
-                    self.failure = Some(f);
+                    self.failure = Some(f.clone());
                     self.snapshot();
-                    return Err(msg);
+                    return Err(RecoveryError::Failed {
+                        failure: Box::new(f),
+                    });
                 }
             }
         }

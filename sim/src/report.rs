@@ -131,8 +131,92 @@ impl std::fmt::Display for Failure {
     }
 }
 
-/// One command a step made, with its simulated start and end.
+/// Why the cell cannot go on after a failure (`Cell::recover`). `Display` gives the words the
+/// replanning loop prints after `the recovery failed: `.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum RecoveryError {
+    /// The physics engine panicked earlier in the run: nothing more can be simulated.
+    EnginePanicked,
+    /// A recovery motion failed; that failure (recovering from the one before) is now the
+    /// run's (`Cell::failure`).
+    Failed {
+        /// The recovery motion's failure.
+        failure: Box<Failure>,
+    },
+}
+
+impl RecoveryError {
+    /// The recovery motion's failure (`None`: the engine had panicked).
+    pub fn failure(&self) -> Option<&Failure> {
+        match self {
+            RecoveryError::Failed { failure } => Some(failure),
+            RecoveryError::EnginePanicked => None,
+        }
+    }
+}
+
+impl std::fmt::Display for RecoveryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RecoveryError::EnginePanicked => {
+                f.write_str("the physics engine panicked: nothing more can be simulated")
+            }
+            RecoveryError::Failed { failure } => write!(f, "{failure}"),
+        }
+    }
+}
+
+impl std::error::Error for RecoveryError {}
+
+/// How a command ended, as data. `Display` is the report's `outcome` words: `running`, `ok`,
+/// the cause's words, `stopped: another track failed`. Serialised (a command's `result`) with
+/// a `kind` tag.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum CommandResult {
+    /// Started and not finished (the run stopped while it ran).
+    Running,
+    /// Done.
+    Ok,
+    /// It failed (or was refused by the command rules: `Cause::Refused`); the run stops here.
+    Failed {
+        /// Why.
+        cause: Cause,
+    },
+    /// Cut short because a command in another robot's track of the step failed.
+    Stopped,
+}
+
+impl CommandResult {
+    /// Whether the command was done.
+    pub fn is_ok(&self) -> bool {
+        matches!(self, CommandResult::Ok)
+    }
+
+    /// Why the command failed (`None`: it did not fail itself).
+    pub fn cause(&self) -> Option<&Cause> {
+        match self {
+            CommandResult::Failed { cause } => Some(cause),
+            CommandResult::Running | CommandResult::Ok | CommandResult::Stopped => None,
+        }
+    }
+}
+
+impl std::fmt::Display for CommandResult {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CommandResult::Running => f.write_str("running"),
+            CommandResult::Ok => f.write_str("ok"),
+            CommandResult::Failed { cause } => write!(f, "{cause}"),
+            CommandResult::Stopped => f.write_str("stopped: another track failed"),
+        }
+    }
+}
+
+/// One command a step made, with its simulated start and end. Serialised with `outcome` (the
+/// result's words) beside `result`.
+#[derive(Clone, Debug, PartialEq)]
 pub struct CommandRecord {
     /// The call as written, e.g. `weld(r, a, b)`.
     pub call: String,
@@ -140,23 +224,111 @@ pub struct CommandRecord {
     pub start: f64,
     /// Simulated time the command ended, seconds.
     pub end: f64,
-    /// `ok`, or why it failed.
-    pub outcome: String,
+    /// How it ended.
+    pub result: CommandResult,
 }
 
-/// A tube's state at the end of a step.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+impl CommandRecord {
+    /// `ok`, or why it failed, in words (the JSON's `outcome`).
+    pub fn outcome(&self) -> String {
+        self.result.to_string()
+    }
+}
+
+impl Serialize for CommandRecord {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut r = s.serialize_struct("CommandRecord", 5)?;
+        r.serialize_field("call", &self.call)?;
+        r.serialize_field("start", &self.start)?;
+        r.serialize_field("end", &self.end)?;
+        r.serialize_field("outcome", &self.outcome())?;
+        r.serialize_field("result", &self.result)?;
+        r.end()
+    }
+}
+
+/// What a tube is doing, as data. `Display` is the report's `status` words: `in TRAY`,
+/// `clamped in F`, `in F (open)`, `held by ARM`, `loose`, `missing`. Serialised (a tube's
+/// `state`) with a `kind` tag, its names beside it.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum TubeStatus {
+    /// On a container (a tray).
+    InContainer {
+        /// The container's name.
+        container: String,
+    },
+    /// In a fastener whose clamp is closed.
+    Clamped {
+        /// The fastener's name.
+        fastener: String,
+    },
+    /// In a fastener whose clamp is open.
+    InOpen {
+        /// The fastener's name.
+        fastener: String,
+    },
+    /// Held by an arm's grasp.
+    Held {
+        /// The arm's name.
+        arm: String,
+    },
+    /// Anywhere else in the cell.
+    Loose,
+    /// Not in the cell.
+    Missing,
+}
+
+impl std::fmt::Display for TubeStatus {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TubeStatus::InContainer { container } => write!(f, "in {container}"),
+            TubeStatus::Clamped { fastener } => write!(f, "clamped in {fastener}"),
+            TubeStatus::InOpen { fastener } => write!(f, "in {fastener} (open)"),
+            TubeStatus::Held { arm } => write!(f, "held by {arm}"),
+            TubeStatus::Loose => f.write_str("loose"),
+            TubeStatus::Missing => f.write_str("missing"),
+        }
+    }
+}
+
+/// A tube's state at the end of a step. Serialised with `status` (the state's words) beside
+/// `state`.
+#[derive(Clone, Debug, PartialEq)]
 pub struct TubeState {
     /// The tube's name in the scene.
     pub name: String,
-    /// `in TRAY`, `clamped in F`, `in F (open)`, `held by ARM`, `loose`, `missing`.
-    pub status: String,
+    /// What it is doing.
+    pub state: TubeStatus,
     /// Centre of its axis, mm, world frame.
     pub centre: [f64; 3],
     /// Direction of its axis on the table plan, degrees from the x axis.
     pub yaw_deg: f64,
     /// Angle of the axis out of the table plane.
     pub tilt_deg: f64,
+}
+
+impl TubeState {
+    /// `in TRAY`, `clamped in F`, `in F (open)`, `held by ARM`, `loose`, `missing` (the JSON's
+    /// `status`).
+    pub fn status(&self) -> String {
+        self.state.to_string()
+    }
+}
+
+impl Serialize for TubeState {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut r = s.serialize_struct("TubeState", 6)?;
+        r.serialize_field("name", &self.name)?;
+        r.serialize_field("status", &self.status())?;
+        r.serialize_field("state", &self.state)?;
+        r.serialize_field("centre", &self.centre)?;
+        r.serialize_field("yaw_deg", &self.yaw_deg)?;
+        r.serialize_field("tilt_deg", &self.tilt_deg)?;
+        r.end()
+    }
 }
 
 /// What one plan step did: its commands and the tubes' states after it.
@@ -261,8 +433,47 @@ pub struct GoalCheck {
     pub welded: bool,
     /// Welded, of the expected type (for a tee, with the goal's stem).
     pub verified: bool,
-    /// Why it is not verified (empty when it is).
+    /// Why it is not verified (empty when it is): `why`'s words.
     pub note: String,
+    /// Why it is not verified, as data (`None` when it is).
+    pub why: Option<GoalMiss>,
+}
+
+/// Why a joint goal is not verified. `Display` is the goal's `note`. Serialised with a `kind`
+/// tag.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum GoalMiss {
+    /// The two tubes were not welded together.
+    NotWelded,
+    /// Welded, but they do not form the goal's joint type.
+    WrongType {
+        /// The joint type they form (`None`: none).
+        found: Option<JointKind>,
+    },
+    /// A tee, but the other tube is its stem.
+    WrongStem {
+        /// The tube whose end meets the other's side.
+        stem: String,
+        /// The stem the goal names.
+        expected: String,
+    },
+}
+
+impl std::fmt::Display for GoalMiss {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            GoalMiss::NotWelded => f.write_str("not welded"),
+            GoalMiss::WrongType { found } => write!(
+                f,
+                "the tubes meet as {}",
+                found.map_or("no joint type", JointKind::name)
+            ),
+            GoalMiss::WrongStem { stem, expected } => {
+                write!(f, "the stem is `{stem}`, not `{expected}`")
+            }
+        }
+    }
 }
 
 /// A tube's pose at the end of the run.
@@ -293,8 +504,51 @@ pub struct PlaceCheck {
     pub goal: String,
     /// Whether the tube physically lies where the program put it.
     pub verified: bool,
-    /// Why it is not verified (empty when it is).
+    /// Why it is not verified (empty when it is): `why`'s words.
     pub note: String,
+    /// Why it is not verified, as data (`None` when it is).
+    pub why: Option<PlaceMiss>,
+}
+
+/// Why an `in(tube, place)` goal is not verified. `Display` is the goal's `note`. Serialised
+/// with a `kind` tag.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum PlaceMiss {
+    /// The program leaves the tube in another place.
+    Elsewhere {
+        /// The tube.
+        tube: String,
+    },
+    /// In the fastener, by the program, but not at its target within the pose tolerance.
+    OffTarget {
+        /// The tube.
+        tube: String,
+        /// The fastener.
+        fastener: String,
+    },
+    /// On the container, by the program, but not physically on its plate.
+    NotIn {
+        /// The tube.
+        tube: String,
+        /// The container.
+        container: String,
+    },
+}
+
+impl std::fmt::Display for PlaceMiss {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PlaceMiss::Elsewhere { tube } => write!(f, "the program leaves `{tube}` elsewhere"),
+            PlaceMiss::OffTarget { tube, fastener } => write!(
+                f,
+                "`{tube}` is not at `{fastener}`'s target within tolerance"
+            ),
+            PlaceMiss::NotIn { tube, container } => {
+                write!(f, "`{tube}` does not lie in `{container}`")
+            }
+        }
+    }
 }
 
 /// After the program: clamps opened and the assembly left to settle.
@@ -310,7 +564,11 @@ pub struct HoldCheck {
     pub held: bool,
     /// Tubes lifted with their assembly in the lift test, and how far each rose, mm.
     pub lifted: Vec<(String, f64)>,
-    /// The lift test's notes (`; `-separated), or why the check failed.
+    /// Welded assemblies (their tubes' names) with no free grasp to lift them: their welds
+    /// were not load-tested.
+    pub not_lifted: Vec<Vec<String>>,
+    /// The lift test's notes (`; `-separated, one per `not_lifted` assembly), or why the check
+    /// failed (the words of the `hold check` failure's cause).
     pub note: String,
 }
 
@@ -412,7 +670,7 @@ impl Report {
             for c in &rec.commands {
                 s.push_str(&format!(
                     "{label:<5} {:<42} {:>9.2}  {}\n",
-                    c.call, c.end, c.outcome
+                    c.call, c.end, c.result
                 ));
             }
         }

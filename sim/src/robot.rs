@@ -8,7 +8,7 @@
 use crate::cause::Cause;
 use crate::cell::Cell;
 use crate::moves::{Cmd, Track};
-use crate::report::{CommandRecord, Failure, StepRecord, TubeState};
+use crate::report::{CommandRecord, CommandResult, Failure, StepRecord, TubeState, TubeStatus};
 use crate::trace::EventKind;
 use nalgebra::Vector3;
 use stdlib::{Handle, Robot, RobotError, RobotResult};
@@ -34,20 +34,17 @@ impl Cell {
     /// A command that fails before it runs (a broken rule): recorded and the run stops.
     fn refuse(&mut self, call: String, reason: String) -> RobotResult {
         let time = self.time;
+        let cause = Cause::Refused { rule: reason };
         self.record_mut().commands.push(CommandRecord {
             call: call.clone(),
             start: time,
             end: time,
-            outcome: reason.clone(),
+            result: CommandResult::Failed {
+                cause: cause.clone(),
+            },
         });
         let robot = self.track.map(|h| self.spec.name(h).to_string());
-        let failure = Failure::new(
-            self.step,
-            call,
-            time,
-            Cause::Refused { rule: reason },
-            robot,
-        );
+        let failure = Failure::new(self.step, call, time, cause, robot);
         let msg = failure.to_string();
         self.failure = Some(failure);
         self.event(EventKind::Failure, format!("failure: {msg}"));
@@ -123,7 +120,7 @@ impl Cell {
                 let Some(p) = self.tube_pose(i) else {
                     return TubeState {
                         name,
-                        status: "missing".into(),
+                        state: TubeStatus::Missing,
                         centre: [0.0; 3],
                         yaw_deg: 0.0,
                         tilt_deg: 0.0,
@@ -136,28 +133,33 @@ impl Cell {
                         .as_ref()
                         .is_some_and(|g| g.tube == i && g.joint.is_some())
                 });
-                let status = if let Some(a) = held {
-                    format!("held by {}", a.geom.name)
+                let state = if let Some(a) = held {
+                    TubeStatus::Held {
+                        arm: a.geom.name.clone(),
+                    }
                 } else if let Some(cl) = self.clamps.iter().find(|cl| {
                     let d = (c.x - cl.geom.actual_at[0]).hypot(c.y - cl.geom.actual_at[1]);
                     d < 5.0
                 }) {
+                    let fastener = cl.geom.name.clone();
                     if cl.closed {
-                        format!("clamped in {}", cl.geom.name)
+                        TubeStatus::Clamped { fastener }
                     } else {
-                        format!("in {} (open)", cl.geom.name)
+                        TubeStatus::InOpen { fastener }
                     }
                 } else if let Some(tray) = self.layout.containers.iter().find(|t| {
                     (c.y - t.at[1]).abs() < t.pitch * (t.slots.len() as f64) / 2.0 + 5.0
                         && (c.x - t.at[0]).abs() < 10.0
                 }) {
-                    format!("in {}", tray.name)
+                    TubeStatus::InContainer {
+                        container: tray.name.clone(),
+                    }
                 } else {
-                    "loose".into()
+                    TubeStatus::Loose
                 };
                 TubeState {
                     name,
-                    status,
+                    state,
                     centre: [c.x, c.y, c.z],
                     yaw_deg: axis.y.atan2(axis.x).to_degrees(),
                     tilt_deg: axis.z.abs().asin().to_degrees(),

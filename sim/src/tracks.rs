@@ -11,7 +11,7 @@ use crate::kinematics;
 use crate::moves::{
     APPROACH, Active, Goal, Micro, TRAVEL_Z, TURN, Track, Waypoint, nearest_half_turn,
 };
-use crate::report::{CommandRecord, Failure};
+use crate::report::{CommandRecord, CommandResult, Failure};
 use crate::trace::EventKind;
 use nalgebra::Point3;
 use stdlib::{RobotError, RobotResult};
@@ -100,7 +100,7 @@ impl Cell {
         while t.active.is_none() {
             let Some(m) = t.micros.pop_front() else {
                 if let Some((call, rec)) = t.running.take() {
-                    self.finish_record(rec, "ok".into());
+                    self.finish_record(rec, CommandResult::Ok);
                     let _ = call;
                 }
                 let Some((call, cmd)) = t.cmds.pop_front() else {
@@ -228,16 +228,16 @@ impl Cell {
             call: call.to_string(),
             start: time,
             end: time,
-            outcome: "running".into(),
+            result: CommandResult::Running,
         });
         rec.commands.len() - 1
     }
 
-    pub(crate) fn finish_record(&mut self, index: usize, outcome: String) {
+    pub(crate) fn finish_record(&mut self, index: usize, result: CommandResult) {
         let time = self.time;
         if let Some(c) = self.record_mut().commands.get_mut(index) {
             c.end = time;
-            c.outcome = outcome;
+            c.result = result;
         }
     }
 
@@ -247,7 +247,7 @@ impl Cell {
             Ok(()) => {
                 for t in &mut tracks {
                     if let Some((_, rec)) = t.running.take() {
-                        self.finish_record(rec, "ok".into());
+                        self.finish_record(rec, CommandResult::Ok);
                     }
                 }
                 Ok(())
@@ -255,13 +255,15 @@ impl Cell {
             Err((k, cause)) => {
                 let mut blamed = String::new();
                 for (i, t) in tracks.iter_mut().enumerate() {
-                    let outcome = if i == k {
-                        cause.to_string()
+                    let result = if i == k {
+                        CommandResult::Failed {
+                            cause: cause.clone(),
+                        }
                     } else {
-                        "stopped: another track failed".into()
+                        CommandResult::Stopped
                     };
                     if let Some((call, rec)) = t.running.take() {
-                        self.finish_record(rec, outcome);
+                        self.finish_record(rec, result);
                         if i == k {
                             blamed = call;
                         }

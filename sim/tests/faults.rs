@@ -95,7 +95,12 @@ fn a_fastener_out_of_reach_fails_at_the_first_move_there() {
         .last()
         .and_then(|s| s.tubes.iter().find(|t| t.name == "tube2"))
         .expect("state");
-    assert!(t2.status.starts_with("in tray"), "{}", t2.status);
+    assert!(
+        matches!(&t2.state, sim::report::TubeStatus::InContainer { container } if container.starts_with("tray")),
+        "{:?}",
+        t2.state
+    );
+    assert!(t2.status().starts_with("in tray"), "{}", t2.status());
 }
 
 #[test]

@@ -51,8 +51,8 @@ pub struct Attempt {
 pub enum Stop {
     /// N replans were made and the last program failed too.
     Limit(usize),
-    /// The recovery itself failed.
-    Recovery(String),
+    /// The recovery itself failed (a recovery motion's failure, or the engine had panicked).
+    Recovery(sim::RecoveryError),
     /// The planner proved there is no plan from the observed state.
     NoPlan {
         reason: String,
