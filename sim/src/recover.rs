@@ -217,3 +217,23 @@ impl Cell {
         self.rules.resync(&location, &open, &welds);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::SimConfig;
+
+    #[test]
+    fn a_cell_whose_engine_panicked_does_not_recover() {
+        let ex = crate::demo::corner();
+        let mut cell = Cell::new(&ex.spec, SimConfig::default()).expect("cell");
+        cell.poisoned = true;
+        let err = cell.recover().expect_err("nothing more can be simulated");
+        assert_eq!(err, RecoveryError::EnginePanicked);
+        assert_eq!(err.failure(), None);
+        assert_eq!(
+            err.to_string(),
+            "the physics engine panicked: nothing more can be simulated"
+        );
+    }
+}

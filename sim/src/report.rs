@@ -835,4 +835,91 @@ mod tests {
         );
         assert_eq!(then.reason, then.words());
     }
+
+    #[test]
+    fn the_typed_states_read_as_the_words_before() {
+        let n = |s: &str| s.to_string();
+        let words = [
+            (
+                TubeStatus::InContainer {
+                    container: n("tray"),
+                },
+                "in tray",
+            ),
+            (TubeStatus::Clamped { fastener: n("f1") }, "clamped in f1"),
+            (TubeStatus::InOpen { fastener: n("f1") }, "in f1 (open)"),
+            (TubeStatus::Held { arm: n("arm") }, "held by arm"),
+            (TubeStatus::Loose, "loose"),
+            (TubeStatus::Missing, "missing"),
+        ];
+        for (state, w) in words {
+            assert_eq!(state.to_string(), w);
+            let t = TubeState {
+                name: n("t"),
+                state,
+                centre: [0.0; 3],
+                yaw_deg: 0.0,
+                tilt_deg: 0.0,
+            };
+            let v = serde_json::to_value(&t).expect("serialises");
+            assert_eq!(v["status"], w, "{v}");
+            assert!(v["state"]["kind"].is_string(), "{v}");
+        }
+        let refused = Cause::Refused {
+            rule: n("`f1` is not open"),
+        };
+        let results = [
+            (CommandResult::Running, "running"),
+            (CommandResult::Ok, "ok"),
+            (CommandResult::Failed { cause: refused }, "`f1` is not open"),
+            (CommandResult::Stopped, "stopped: another track failed"),
+        ];
+        for (r, w) in results {
+            assert_eq!(r.to_string(), w);
+        }
+        assert_eq!(GoalMiss::NotWelded.to_string(), "not welded");
+        assert_eq!(
+            GoalMiss::WrongType { found: None }.to_string(),
+            "the tubes meet as no joint type"
+        );
+        assert_eq!(
+            GoalMiss::WrongType {
+                found: Some(JointKind::Butt)
+            }
+            .to_string(),
+            "the tubes meet as butt"
+        );
+        assert_eq!(
+            GoalMiss::WrongStem {
+                stem: n("bar"),
+                expected: n("stem")
+            }
+            .to_string(),
+            "the stem is `bar`, not `stem`"
+        );
+        assert_eq!(
+            PlaceMiss::Elsewhere { tube: n("t") }.to_string(),
+            "the program leaves `t` elsewhere"
+        );
+        assert_eq!(
+            PlaceMiss::OffTarget {
+                tube: n("t"),
+                fastener: n("f")
+            }
+            .to_string(),
+            "`t` is not at `f`'s target within tolerance"
+        );
+        assert_eq!(
+            PlaceMiss::NotIn {
+                tube: n("t"),
+                container: n("tray")
+            }
+            .to_string(),
+            "`t` does not lie in `tray`"
+        );
+        assert_eq!(
+            RecoveryError::EnginePanicked.to_string(),
+            "the physics engine panicked: nothing more can be simulated"
+        );
+    }
 }

@@ -455,3 +455,52 @@ impl Log {
         s
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failed_recovery_reads_as_before() {
+        let panicked = Stop::Recovery(sim::RecoveryError::EnginePanicked);
+        assert_eq!(
+            panicked.text(),
+            "the recovery failed: the physics engine panicked: nothing more can be simulated"
+        );
+        let first = sim::report::Failure::new(
+            Some(1),
+            "pick_and_place(arm, tray, f2, t2)",
+            2.5,
+            sim::Cause::TubeMissing { tube: "t2".into() },
+            Some("arm".into()),
+        );
+        let failure = sim::report::Failure::new(
+            None,
+            "recovery(arm): opens its fingers and lifts clear",
+            3.0,
+            sim::Cause::StepBound { max_steps: 10 },
+            Some("arm".into()),
+        )
+        .recovering(first);
+        let words = failure.to_string();
+        let stop = Stop::Recovery(sim::RecoveryError::Failed {
+            failure: Box::new(failure),
+        });
+        assert_eq!(stop.text(), format!("the recovery failed: {words}"));
+        assert!(
+            stop.text().starts_with(
+                "the recovery failed: recovery(arm): opens its fingers and lifts clear (t = 3.00 s): \
+                 the run exceeded its bound of 10 physics steps (recovering from: step 2"
+            ),
+            "{}",
+            stop.text()
+        );
+        let Stop::Recovery(e) = &stop else {
+            unreachable!()
+        };
+        assert!(matches!(
+            e.failure().map(|f| &f.cause),
+            Some(sim::Cause::StepBound { max_steps: 10 })
+        ));
+    }
+}
