@@ -156,7 +156,7 @@ impl Cell {
     }
 
     /// The container whose slot tube `ti` lies on.
-    fn tray_of(&self, ti: usize) -> Option<usize> {
+    pub(crate) fn tray_of(&self, ti: usize) -> Option<usize> {
         let q = self.tube_pose(ti)?.translation.vector;
         let r = self.tubes[ti].geom.radius;
         self.layout.containers.iter().position(|c| {

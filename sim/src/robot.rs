@@ -147,12 +147,11 @@ impl Cell {
                     } else {
                         TubeStatus::InOpen { fastener }
                     }
-                } else if let Some(tray) = self.layout.containers.iter().find(|t| {
-                    (c.y - t.at[1]).abs() < t.pitch * (t.slots.len() as f64) / 2.0 + 5.0
-                        && (c.x - t.at[0]).abs() < 10.0
-                }) {
+                } else if let Some(k) = self.tray_of(i) {
+                    // On a slot as the observation sees it (the container's shift and yaw
+                    // counted), so a tube put back along its axis is still in its tray.
                     TubeStatus::InContainer {
-                        container: tray.name.clone(),
+                        container: self.layout.containers[k].name.clone(),
                     }
                 } else {
                     TubeStatus::Loose

@@ -222,6 +222,51 @@ fn a_recovery_that_succeeds_puts_the_carried_tube_back() {
     let seen = cell.observe();
     let e2 = seen.tubes.iter().find(|t| t.name == "e2").expect("e2");
     assert_eq!(e2.seen, sim::Seen::Container("tray_e".into()));
+    // The step states say what the observation sees: on its tray, though put back 75 mm
+    // along its axis from the tray's centre line.
+    let states = cell.tube_states();
+    for t in &states {
+        let seen = &seen
+            .tubes
+            .iter()
+            .find(|s| s.name == t.name)
+            .expect("seen")
+            .seen;
+        if let sim::Seen::Container(c) = seen {
+            assert_eq!(
+                t.state,
+                TubeStatus::InContainer {
+                    container: c.clone()
+                },
+                "{}",
+                t.name
+            );
+        }
+    }
+    let e2 = states.iter().find(|t| t.name == "e2").expect("e2");
+    assert_eq!(e2.status(), "in tray_e");
+}
+
+#[test]
+fn tubes_on_a_shifted_tray_are_in_it() {
+    // two_arms' trays lie off their tubes' centres: before any pick every tube is in its tray.
+    let ex = demo::two_arms();
+    let cell = Cell::new(&ex.spec, SimConfig::default()).expect("cell");
+    for t in cell.tube_states() {
+        let tray = if t.name.starts_with('w') {
+            "tray_w"
+        } else {
+            "tray_e"
+        };
+        assert_eq!(
+            t.state,
+            TubeStatus::InContainer {
+                container: tray.into()
+            },
+            "{}",
+            t.name
+        );
+    }
 }
 
 #[test]
