@@ -251,7 +251,7 @@ function renderEvents(rep) {
     for (const c of s.commands) {
       const li = document.createElement('li');
       li.textContent = `${s.step == null ? '-' : s.step}  ${c.call}  ${c.start.toFixed(2)}–${c.end.toFixed(2)} s  ${c.outcome}`;
-      li.className = c.outcome === 'ok' ? '' : 'bad';
+      li.className = c.result?.kind === 'ok' ? '' : 'bad';
       li.addEventListener('click', () => cell.setTime(c.end));
       ul.append(li);
     }
