@@ -6,7 +6,7 @@
 
 use crate::report::JointKind;
 use nalgebra::Vector3;
-use stdlib::geometry::{self, Joint};
+use stdlib::geometry;
 
 /// A tube's axis: from end `p0` to end `p1`, and its radius.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,11 +79,6 @@ pub use geometry::{ANGLE_TOL, DIST_SLACK};
 /// means `a` is the stem.
 pub fn classify(a: &Segment, b: &Segment) -> (Option<JointKind>, Option<bool>, Meeting) {
     let (kind, stem, m) = geometry::classify(&to_plain(a), &to_plain(b));
-    let kind = kind.map(|k| match k {
-        Joint::Butt => JointKind::Butt,
-        Joint::Corner90 => JointKind::Corner90,
-        Joint::Tee => JointKind::Tee,
-    });
     (kind, stem, from_plain(m))
 }
 

@@ -292,7 +292,7 @@ impl Cell {
             };
             if let Some(k) = kind {
                 facts.push(SceneFact {
-                    pred: k.name().into(),
+                    pred: k.pred().into(),
                     args: vec![x, y],
                 });
             }

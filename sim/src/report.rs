@@ -357,47 +357,9 @@ pub struct WeldRecord {
     pub step: Option<usize>,
 }
 
-/// The type of joint two tubes form.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum JointKind {
-    /// Perpendicular, both ends meeting (`corner90`).
-    Corner90,
-    /// Perpendicular, one tube's end on the other's middle (`tee`).
-    Tee,
-    /// Parallel, ends meeting (`butt`).
-    Butt,
-}
-
-impl JointKind {
-    /// The joint kind a goal predicate names (`corner90`, `tee`, `butt`); `None` for others.
-    pub fn from_pred(p: &str) -> Option<JointKind> {
-        stdlib::welding::Joint::from_pred(p).map(JointKind::from)
-    }
-    /// The predicate name of the kind.
-    pub fn name(self) -> &'static str {
-        self.joint().pred()
-    }
-
-    /// The vocabulary's joint (stdlib::welding) this kind is.
-    pub fn joint(self) -> stdlib::welding::Joint {
-        match self {
-            JointKind::Corner90 => stdlib::welding::Joint::Corner90,
-            JointKind::Tee => stdlib::welding::Joint::Tee,
-            JointKind::Butt => stdlib::welding::Joint::Butt,
-        }
-    }
-}
-
-impl From<stdlib::welding::Joint> for JointKind {
-    fn from(j: stdlib::welding::Joint) -> JointKind {
-        match j {
-            stdlib::welding::Joint::Corner90 => JointKind::Corner90,
-            stdlib::welding::Joint::Tee => JointKind::Tee,
-            stdlib::welding::Joint::Butt => JointKind::Butt,
-        }
-    }
-}
+/// The type of joint two tubes form: the welding vocabulary's (`stdlib::welding::Joint`),
+/// written `corner90`, `tee`, `butt` in JSON.
+pub type JointKind = stdlib::welding::Joint;
 
 /// Two tubes that touch at the end, classified from their poses.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -467,7 +429,7 @@ impl std::fmt::Display for GoalMiss {
             GoalMiss::WrongType { found } => write!(
                 f,
                 "the tubes meet as {}",
-                found.map_or("no joint type", JointKind::name)
+                found.map_or("no joint type", JointKind::pred)
             ),
             GoalMiss::WrongStem { stem, expected } => {
                 write!(f, "the stem is `{stem}`, not `{expected}`")
@@ -680,7 +642,7 @@ impl Report {
                 s.push_str(&format!(
                     "{:<24} {:<10} {:<7} {}{}\n",
                     g.goal,
-                    g.found.map_or("none", JointKind::name),
+                    g.found.map_or("none", JointKind::pred),
                     if g.welded { "yes" } else { "no" },
                     if g.verified { "yes" } else { "NO" },
                     if g.note.is_empty() {

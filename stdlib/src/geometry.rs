@@ -121,16 +121,8 @@ pub fn butt(fa: Clamp, a: TubeSize, fb: Clamp, b: TubeSize) -> bool {
         && (dot(ua, d).abs() - (a.length + b.length) / 2.0).abs() <= DIST_SLACK
 }
 
-/// A joint two tubes form.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Joint {
-    /// Parallel axes on one line, ends touching (`butt`).
-    Butt,
-    /// Square axes meeting end to end (`corner90`).
-    Corner90,
-    /// Square axes, one tube's end against the other's side clear of its ends (`tee`).
-    Tee,
-}
+/// A joint two tubes form: the welding vocabulary's.
+pub use crate::welding::Joint;
 
 /// A tube's axis in space: from end `p0` to end `p1`, and its radius.
 #[derive(Clone, Copy, Debug, PartialEq)]

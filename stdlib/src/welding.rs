@@ -10,8 +10,9 @@ pub const EMPTY: &str = "empty";
 /// `reach(r, p)`: robot `r` can reach place `p`.
 pub const REACH: &str = "reach";
 
-/// The joints two tubes can be welded into.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// The joints two tubes can be welded into (in JSON: `corner90`, `tee`, `butt`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Joint {
     /// Perpendicular, both ends meeting.
     Corner90,
