@@ -90,7 +90,7 @@ pub fn render_why(program: &Program, task: &Task, why: &Why) -> String {
             names(program, task, goals)
         ),
         Why::Exhausted { goals, states } => format!(
-            "every reachable state ({states}) was explored and none satisfies all goals: {}",
+            "every reachable state was explored ({states} searched) and none satisfies all goals: {}",
             names(program, task, goals)
         ),
     }

@@ -83,7 +83,7 @@ fn ff_alone_proves_no_plan_by_exhausting_the_states_e0604() {
     let err = stderr(&o);
     assert!(err.contains("[E0604]"), "{err}");
     assert!(
-        err.contains("every reachable state (24) was explored"),
+        err.contains("every reachable state was explored (15 searched)"),
         "{err}"
     );
     assert!(
