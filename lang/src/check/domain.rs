@@ -661,8 +661,10 @@ fn schema_literal(
     lit: &ast::Lit,
 ) -> Option<model::Literal> {
     let atom_span = lit.pred.span.to(lit.span);
+    // The predicate first, then its arguments: diagnostics come in the order they are written.
+    let pred = checked.resolve_pred(ctx, &lit.pred, lit.args.len(), atom_span);
     let args: Vec<Option<u32>> = lit.args.iter().map(|arg| scope.param(ctx, arg)).collect();
-    let pred = checked.resolve_pred(ctx, &lit.pred, lit.args.len(), atom_span)?;
+    let pred = pred?;
     if let Some(u) = checked.pred_used.get_mut(pred.idx()) {
         *u = true;
     }

@@ -144,8 +144,10 @@ impl Ground<'_> {
         lit: &ast::Lit,
     ) -> Option<model::GroundAtom> {
         let atom_span = lit.pred.span.to(lit.span);
+        // The predicate first, then its arguments: diagnostics come in the order they are written.
+        let pred = checked.resolve_pred(ctx, &lit.pred, lit.args.len(), atom_span);
         let args: Vec<Option<ObjectId>> = lit.args.iter().map(|a| self.object(ctx, a)).collect();
-        let pred = checked.resolve_pred(ctx, &lit.pred, lit.args.len(), atom_span)?;
+        let pred = pred?;
         if let Some(u) = checked.pred_used.get_mut(pred.idx()) {
             *u = true;
         }
