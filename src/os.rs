@@ -10,12 +10,17 @@ use std::time::Duration;
 /// An IO error in the words the diagnostics use ("no such file", "permission denied"…).
 pub fn io_reason(e: &std::io::Error) -> String {
     use std::io::ErrorKind;
-    match e.kind() {
-        ErrorKind::NotFound => "no such file".to_string(),
-        ErrorKind::PermissionDenied => "permission denied".to_string(),
-        ErrorKind::IsADirectory => "is a directory".to_string(),
-        ErrorKind::StorageFull => "no space left on device".to_string(),
-        _ => e.to_string(),
+    let kind = e.kind();
+    if kind == ErrorKind::NotFound {
+        "no such file".to_string()
+    } else if kind == ErrorKind::PermissionDenied {
+        "permission denied".to_string()
+    } else if kind == ErrorKind::IsADirectory {
+        "is a directory".to_string()
+    } else if kind == ErrorKind::StorageFull {
+        "no space left on device".to_string()
+    } else {
+        e.to_string()
     }
 }
 
