@@ -200,8 +200,8 @@ impl Ctx<'_> {
         name: &Ident,
         candidates: impl IntoIterator<Item = &'c str>,
         fallback: Option<String>,
-    ) {
-        self.unknown_in(code, what, "", name, candidates, fallback);
+    ) -> Option<String> {
+        self.unknown_in(code, what, "", name, candidates, fallback)
     }
 
     /// Like `unknown`, with `context` after the name (" in action `A`").
@@ -213,9 +213,9 @@ impl Ctx<'_> {
         name: &Ident,
         candidates: impl IntoIterator<Item = &'c str>,
         fallback: Option<String>,
-    ) {
+    ) -> Option<String> {
         if self.poisoned.contains(&name.name) {
-            return;
+            return None;
         }
         let message = format!("unknown {what} `{}`{context}", name.name);
         let mut diag =
@@ -238,6 +238,7 @@ impl Ctx<'_> {
             diag = diag.with_hint(hint);
         }
         self.error(diag);
+        suggestion
     }
 
     fn duplicate_uses(&mut self, main: &Unit) {

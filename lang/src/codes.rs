@@ -245,10 +245,10 @@ pub const E0237: Code = Code::error(
     "E0237",
     r#"a `derive`d predicate that an action changes (derived predicates are static)."#,
 );
-/// `W0201`: a predicate that no action, `init` or `goal` mentions.
+/// `W0201`: a predicate that no action, `init` or `goal` mentions (one that an unknown name is suggested to be is not reported: the E0203 already points at it).
 pub const W0201: Code = Code::warning(
     "W0201",
-    r#"a predicate that no action, `init` or `goal` mentions."#,
+    r#"a predicate that no action, `init` or `goal` mentions (one that an unknown name is suggested to be is not reported: the E0203 already points at it)."#,
 );
 /// `W0202`: an action parameter never used in `uses`, `pre`, `eff` or `do` (name it `_x` to keep it quietly).
 pub const W0202: Code = Code::warning(

@@ -40,9 +40,6 @@ pub(crate) fn check_derive(ctx: &mut Ctx<'_>, checked: &mut CheckedDomain, d: &a
     let Some(pred) = checked.resolve_pred(ctx, &d.pred, d.params.len(), head_span) else {
         return;
     };
-    if let Some(u) = checked.pred_used.get_mut(pred.idx()) {
-        *u = true;
-    }
     let want: Vec<TypeId> = checked.model.pred(pred).params.clone();
     for ((p, decl), want) in params.iter().zip(&d.params).zip(want) {
         if !checked.fits(p.ty, want) {

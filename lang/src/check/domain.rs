@@ -42,6 +42,12 @@ pub(crate) struct PendingRule {
 }
 
 impl CheckedDomain {
+    fn mark_used(&mut self, pred: PredId) {
+        if let Some(u) = self.pred_used.get_mut(pred.idx()) {
+            *u = true;
+        }
+    }
+
     /// `sub` is `sup` or a subtype of it; a table lookup instead of a walk.
     pub(crate) fn fits(&self, sub: TypeId, sup: TypeId) -> bool {
         match (self.intervals.get(sub.idx()), self.intervals.get(sup.idx())) {
@@ -117,9 +123,11 @@ impl CheckedDomain {
         }
     }
 
-    /// Resolves a predicate name and checks the number of arguments (E0203, E0211).
+    /// Resolves a predicate name and checks the number of arguments (E0203, E0211); the
+    /// predicate counts as used (so does the one an unknown name is suggested to be: its
+    /// "never used" warning would only repeat the typo).
     pub(crate) fn resolve_pred(
-        &self,
+        &mut self,
         ctx: &mut Ctx<'_>,
         name: &Ident,
         n_args: usize,
@@ -127,9 +135,13 @@ impl CheckedDomain {
     ) -> Option<PredId> {
         let Some(id) = self.pred_id(&name.name) else {
             let names = self.model.preds.iter().map(|p| p.name.as_str());
-            ctx.unknown(codes::E0203, "predicate", name, names, None);
+            let suggested = ctx.unknown(codes::E0203, "predicate", name, names, None);
+            if let Some(s) = suggested.and_then(|s| self.pred_id(&s)) {
+                self.mark_used(s);
+            }
             return None;
         };
+        self.mark_used(id);
         let pred = self.model.pred(id);
         if pred.params.len() != n_args {
             let types: Vec<&str> = pred
@@ -665,9 +677,6 @@ fn schema_literal(
     let pred = checked.resolve_pred(ctx, &lit.pred, lit.args.len(), atom_span);
     let args: Vec<Option<u32>> = lit.args.iter().map(|arg| scope.param(ctx, arg)).collect();
     let pred = pred?;
-    if let Some(u) = checked.pred_used.get_mut(pred.idx()) {
-        *u = true;
-    }
     let mut terms = Vec::new();
     let mut ok = true;
     for ((arg, index), &want) in lit

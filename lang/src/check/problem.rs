@@ -148,9 +148,6 @@ impl Ground<'_> {
         let pred = checked.resolve_pred(ctx, &lit.pred, lit.args.len(), atom_span);
         let args: Vec<Option<ObjectId>> = lit.args.iter().map(|a| self.object(ctx, a)).collect();
         let pred = pred?;
-        if let Some(u) = checked.pred_used.get_mut(pred.idx()) {
-            *u = true;
-        }
         let mut ids = Vec::new();
         let mut ok = true;
         for ((arg, id), &want) in lit

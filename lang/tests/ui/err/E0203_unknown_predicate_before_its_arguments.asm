@@ -1,4 +1,5 @@
-// An unknown predicate and an unknown argument in one atom: reported in the order written.
+// An unknown predicate and an unknown argument in one atom: reported in the order written; the
+// predicate suggested for the typo gets no "never used" warning on top.
 domain d {
     type spot;
     pred done(spot);
