@@ -1,8 +1,9 @@
 //! The registry of diagnostic codes: every code a crate can emit, with its severity and its
 //! one-line meaning, grouped in the sections of `docs/diagnostics.md`, which is generated from
 //! the registries of all crates (`asmplan explain --all`; a tidy test keeps the file equal to it).
-//! This module holds the types, the front end's own codes (syntax, checking, PDDL) and the
-//! renderer; it knows nothing of where a code is emitted.
+//! This module holds `Section`, the front end's own codes (syntax, checking, PDDL) as typed
+//! constants that the emitting sites name (`codes::E0101`), and the index renderer; `Code`
+//! itself lives with `Diagnostic`, which takes one. It knows nothing of where a code is emitted.
 
 pub use crate::diagnostic::Code;
 
