@@ -53,22 +53,13 @@ impl Cell {
                     let r = self.arms[arm]
                         .target_tube
                         .map_or(self.clamp_size(), |t| self.tubes[t].geom.radius);
-                    (
-                        "opens its fingers and lifts clear".to_string(),
-                        vec![
-                            Micro::Fingers {
-                                arm,
-                                gap: self.arms[arm].finger_gap.max(r + FINGER_OPEN_GAP),
-                            },
-                            Micro::Tool {
-                                arm,
-                                goal: Goal::Up,
-                                speed: SLOW,
-                                place: Place::Retreat,
-                            },
-                            Micro::Target { arm, tube: None },
-                        ],
-                    )
+                    let open = Micro::Fingers {
+                        arm,
+                        gap: self.arms[arm].finger_gap.max(r + FINGER_OPEN_GAP),
+                    };
+                    let mut micros = vec![open];
+                    micros.extend(Micro::retreat(arm));
+                    ("opens its fingers and lifts clear".to_string(), micros)
                 }
             };
             let call = format!("recovery({name}): {what}");
